@@ -1,10 +1,18 @@
-"""Issue 6 speed targets: 10 s of simulated running in ≤ 1 s of wall time on one core, and a
-nonlinear critical speed in ≤ 30 s (freight wagon, ``indian-freight-empty``)."""
+"""Issue 6 speed targets: 10 s of simulated running in ≤ 1 s of wall time on one core, a
+nonlinear critical speed in ≤ 30 s, and a 10-point sweep of nonlinear critical speed through
+the service on both cores (freight wagon, ``indian-freight-empty``)."""
 
 from __future__ import annotations
 
+import json
+import tempfile
+from pathlib import Path
+
+import httpx
 import numpy as np
 
+from benchmarks.service import _server, _wait
+from benchmarks.studies import _study
 from benchmarks.timing import median_seconds
 from solver import presets
 from solver.nonlinear import critical_speed, linear_critical_speed, linearize, simulate
@@ -12,6 +20,27 @@ from solver.nonlinear import parameters as P
 from solver.nonlinear.critical_speed import hunting_disturbance
 from solver.nonlinear.model import derivatives
 from solver.nonlinear.simulation import centred_state
+
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+def service_sweep() -> list[dict]:
+    """The first two K_px values of examples/kanoje-fig-1b.json (5 K_py × 2 K_px = 10 nonlinear
+    critical speeds), submit to done, with one and with two worker processes (SQLite)."""
+    body = json.loads((EXAMPLES / "kanoje-fig-1b.json").read_text())
+    body["axes"][1]["values"] = body["axes"][1]["values"][:2]
+    rows, elapsed = [], {}
+    for workers in (1, 2):
+        with tempfile.TemporaryDirectory(prefix="raildyn-bench-") as tmp:
+            directory = Path(tmp)
+            with _server(f"sqlite:///{directory / 'sweep.db'}", directory, workers) as url:
+                _wait(lambda: httpx.get(f"{url}/ready").json().get("workers") == workers, 60)
+                elapsed[workers], progress = _study(url, body)
+        rows.append({"case": f"10-point nonlinear critical-speed sweep, {workers} worker(s)",
+                     "median_s": elapsed[workers], "target_s": None, **progress})
+    rows[-1]["speedup_vs_1_worker"] = elapsed[1] / elapsed[2]
+    return rows
 
 
 def run() -> list[dict]:
@@ -46,4 +75,5 @@ def run() -> list[dict]:
          "median_s": median_seconds(lambda: critical_speed(spec), repeat=1, warmup=0),
          "target_s": 30.0, "critical_speed_mps": nonlinear.critical_speed,
          "runs": len(nonlinear.branch)},
+        *service_sweep(),
     ]

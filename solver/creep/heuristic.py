@@ -12,21 +12,32 @@ from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 
-def saturation_coefficient(beta: ArrayLike) -> NDArray[np.float64]:
-    """ε(β) of eq. (G-11), β = F'_r/(μN) the normalised unsaturated resultant (≥ 0, -).
+@njit(cache=True)
+def saturation(beta: float) -> float:
+    """ε(β) of eq. (G-11) for one patch, β = F'_r/(μN) the normalised unsaturated resultant.
 
     ε = 1 - β/3 + β²/27 for β < 3 and ε = 1/β for β ≥ 3 (dimensionless), so that
     ε·β = β - β²/3 + β³/27 rises smoothly to 1 at β = 3 with zero slope.
     """
+    if beta < 3.0:
+        return 1.0 - beta / 3.0 + beta * beta / 27.0
+    return 1.0 / beta
+
+
+@njit(cache=True)
+def _saturation_of_each(beta: np.ndarray) -> np.ndarray:
+    out = np.empty(beta.size)
+    for k in range(beta.size):
+        out[k] = saturation(beta[k])
+    return out
+
+
+def saturation_coefficient(beta: ArrayLike) -> NDArray[np.float64]:
+    """:func:`saturation` of each β (≥ 0, -), same shape as ``beta``."""
     b = np.asarray(beta, dtype=np.float64)
     if np.any(b < 0):
         raise ValueError("beta must be non-negative")
-    below = 1.0 - b / 3.0 + b * b / 27.0
-    above = 1.0 / np.maximum(b, 3.0)
-    return np.where(b < 3.0, below, above)
-
-
-_compiled_saturation = njit(cache=True)(saturation_coefficient)
+    return _saturation_of_each(b.ravel()).reshape(b.shape)
 
 
 @njit(cache=True)
@@ -44,5 +55,5 @@ def creep_forces(xi_x: float, xi_y: float, xi_sp: float, normal_load: float, f11
     limit = friction * normal_load
     if limit <= 0.0:
         return 0.0, 0.0, 0.0
-    eps = _compiled_saturation(np.array([np.sqrt(fx * fx + fy * fy) / limit]))[0]
+    eps = saturation(np.sqrt(fx * fx + fy * fy) / limit)
     return eps * fx, eps * fy, eps * mz

@@ -19,8 +19,8 @@ from solver.nonlinear.suspension import add_suspension_forces
 
 CONTACT_TOLERANCE = 1e-9
 """Event tolerance for flange onset, m (1e-7 of the flange clearance)."""
-
-"""Secant steps for the tread-rail velocity; the residual is then below 1e-9 of the rail force."""
+ONSET, RELEASE, CLIMB = 0, 1, 2
+"""Rows of ``contact_margins``: the kinds of contact transition."""
 
 
 @njit(cache=True)
@@ -75,24 +75,101 @@ def wheelset_with_rails(x: np.ndarray, p: np.ndarray, mode: np.ndarray, i: int):
 
 
 @njit(cache=True)
-def derivatives(x: np.ndarray, p: np.ndarray, mode: np.ndarray) -> np.ndarray:
-    """ẋ of the 42-state model (state layout in ``solver.nonlinear.states``)."""
+def contact_rows(i: int) -> np.ndarray:
+    """Entries of ẋ that the contact of wheelset ``i`` drives: ÿ_W, ψ̈_W, ẏ_R left, ẏ_R right."""
+    return np.array([S.VELOCITY + S.WHEELSET_LATERAL + i, S.VELOCITY + S.WHEELSET_YAW + i,
+                     S.RAIL + 2 * i, S.RAIL + 2 * i + 1])
+
+
+@njit(cache=True)
+def contact_columns(i: int) -> np.ndarray:
+    """States the contact of wheelset ``i`` depends on: y_W, ψ_W, ẏ_W, ψ̇_W, y_R left, right."""
+    return np.array([S.WHEELSET_LATERAL + i, S.WHEELSET_YAW + i,
+                     S.VELOCITY + S.WHEELSET_LATERAL + i, S.VELOCITY + S.WHEELSET_YAW + i,
+                     S.RAIL + 2 * i, S.RAIL + 2 * i + 1])
+
+
+@njit(cache=True)
+def _wheelset_terms(x, p, mode, i, rates, margins):
+    """Contact of wheelset ``i``: its contributions to the ``contact_rows`` of ẋ into ``rates``
+    (F_Y/m_W, M_Z/I_WZ, the two rail rates, zero for quasi-static rails) and, unless
+    ``margins`` is empty, its wheels' columns of the ``contact_margins`` array."""
+    left, right, rate_left, rate_right, out = wheelset_with_rails(x, p, mode, i)
+    quasi_static = p[P.RAIL_DAMPING] == 0.0
+    rates[0] = out[0] / p[P.MASS_WHEELSET]
+    rates[1] = out[1] / p[P.YAW_INERTIA_WHEELSET]
+    rates[2] = 0.0 if quasi_static else rate_left
+    rates[3] = 0.0 if quasi_static else rate_right
+    if margins.shape[1] == 0:
+        return
+    y = x[S.WHEELSET_LATERAL + i]
+    for k, (excursion, deflection) in enumerate(((y - left, left), (right - y, -right))):
+        wheel = 2 * i + k
+        margins[:, wheel] = np.inf
+        if mode[wheel]:
+            margins[RELEASE, wheel] = out[4 + k]
+            margins[CLIMB, wheel] = min(1.0 - deflection / p[P.FLANGE_TOLERANCE],
+                                        out[6 + k] / p[P.AXLE_LOAD])
+        else:
+            margins[ONSET, wheel] = p[P.FLANGE_CLEARANCE] + CONTACT_TOLERANCE - excursion
+
+
+@njit(cache=True)
+def contact_rates(x: np.ndarray, p: np.ndarray, mode: np.ndarray, i: int) -> np.ndarray:
+    """Contributions of the contact of wheelset ``i`` to the ``contact_rows`` of ẋ:
+    F_Y/m_W, M_Z/I_WZ and the two rail rates (zero for quasi-static rails, C_R = 0)."""
+    rates = np.empty(4)
+    _wheelset_terms(x, p, mode, i, rates, np.empty((3, 0)))
+    return rates
+
+
+@njit(cache=True)
+def _evaluate(x, p, mode, margins):
     q = x[:S.N_COORDINATES]
     v = x[S.VELOCITY:S.VELOCITY + S.N_COORDINATES]
     force = np.zeros(S.N_COORDINATES)
-    dx = np.zeros(S.N_STATES)
-    quasi_static = p[P.RAIL_DAMPING] == 0.0
-    for i in range(S.N_WHEELSETS):
-        _, _, rate_left, rate_right, out = wheelset_with_rails(x, p, mode, i)
-        force[S.WHEELSET_LATERAL + i] += out[0]
-        force[S.WHEELSET_YAW + i] += out[1]
-        if not quasi_static:
-            dx[S.RAIL + 2 * i] = rate_left
-            dx[S.RAIL + 2 * i + 1] = rate_right
     add_suspension_forces(q, v, p, force)
+    dx = np.zeros(S.N_STATES)
     dx[:S.N_COORDINATES] = v
     dx[S.VELOCITY:S.VELOCITY + S.N_COORDINATES] = force / mass_vector(p)
+    rates = np.empty(4)
+    for i in range(S.N_WHEELSETS):
+        _wheelset_terms(x, p, mode, i, rates, margins)
+        rows = contact_rows(i)
+        for r in range(4):
+            dx[rows[r]] += rates[r]
     return dx
+
+
+@njit(cache=True)
+def derivatives(x: np.ndarray, p: np.ndarray, mode: np.ndarray) -> np.ndarray:
+    """ẋ of the 42-state model (state layout in ``solver.nonlinear.states``)."""
+    return _evaluate(x, p, mode, np.empty((3, 0)))
+
+
+@njit(cache=True)
+def derivatives_and_margins(x: np.ndarray, p: np.ndarray, mode: np.ndarray):
+    """ẋ and the ``contact_margins`` array from one evaluation of the contact."""
+    margins = np.empty((3, S.N_RAILS))
+    return _evaluate(x, p, mode, margins), margins
+
+
+@njit(cache=True)
+def contact_jacobian(x: np.ndarray, p: np.ndarray, mode: np.ndarray, i: int,
+                     step: float) -> np.ndarray:
+    """∂(contact_rates)/∂(contact_columns) of wheelset ``i`` (4 × 6, central differences)."""
+    columns = contact_columns(i)
+    block = np.empty((4, 6))
+    probe = x.copy()
+    for c in range(6):
+        k = columns[c]
+        probe[k] = x[k] + step
+        forward = contact_rates(probe, p, mode, i)
+        probe[k] = x[k] - step
+        backward = contact_rates(probe, p, mode, i)
+        probe[k] = x[k]
+        block[:, c] = (forward - backward) / (2.0 * step)
+    return block
 
 
 @njit(cache=True)
@@ -112,29 +189,24 @@ def jacobian(x: np.ndarray, p: np.ndarray, mode: np.ndarray, step: float) -> np.
 
 
 @njit(cache=True)
-def contact_margins(x: np.ndarray, p: np.ndarray, mode: np.ndarray):
-    """Per wheel (index 2 i + k, k = 0 left, 1 right), the quantities that change sign at a
-    contact transition (Sections 3.4, 3.6):
+def contact_margins(x: np.ndarray, p: np.ndarray, mode: np.ndarray) -> np.ndarray:
+    """Per wheel (column 2 i + k, k = 0 left, 1 right), the quantities that change sign at a
+    contact transition (Sections 3.4, 3.6), one row per kind:
 
-    - flange onset: y_FC + 1 nm − net excursion of the wheel towards its rail, m (tread wheels;
-      the nanometre lets a wheel released exactly at y_FC start its tread segment off zero);
-    - flange release: flange normal load F_NLF, N (flanging wheels);
-    - flange climb: min(1 − rail deflection / y_FCTOL, tread normal load / N), - (flanging
-      wheels): the rail has yielded by the two-point travel, or the tread has unloaded.
+    - ONSET: y_FC + 1 nm − net excursion of the wheel towards its rail, m (tread wheels; the
+      nanometre lets a wheel released exactly at y_FC start its tread segment off zero);
+    - RELEASE: flange normal load F_NLF, N (flanging wheels);
+    - CLIMB: min(1 − rail deflection / y_FCTOL, tread normal load / N), - (flanging wheels):
+      the rail has yielded by the two-point travel, or the tread has unloaded.
     Entries that do not apply to a wheel's current mode are +inf.
     """
-    onset = np.full(S.N_RAILS, np.inf)
-    release = np.full(S.N_RAILS, np.inf)
-    climb = np.full(S.N_RAILS, np.inf)
-    for i in range(S.N_WHEELSETS):
-        y = x[S.WHEELSET_LATERAL + i]
-        left, right, _, _, out = wheelset_with_rails(x, p, mode, i)
-        for k, (excursion, deflection) in enumerate(((y - left, left), (right - y, -right))):
-            wheel = 2 * i + k
-            if mode[wheel]:
-                release[wheel] = out[4 + k]
-                climb[wheel] = min(1.0 - deflection / p[P.FLANGE_TOLERANCE],
-                                   out[6 + k] / p[P.AXLE_LOAD])
-            else:
-                onset[wheel] = p[P.FLANGE_CLEARANCE] + CONTACT_TOLERANCE - excursion
-    return onset, release, climb
+    return derivatives_and_margins(x, p, mode)[1]
+
+
+@njit(cache=True)
+def wheel_margin(x: np.ndarray, p: np.ndarray, mode: np.ndarray, wheel: int,
+                 kind: int) -> float:
+    """One entry of ``contact_margins``, from the contact of that wheel's wheelset only."""
+    margins = np.empty((3, S.N_RAILS))
+    _wheelset_terms(x, p, mode, wheel // 2, np.empty(4), margins)
+    return margins[kind, wheel]

@@ -1,11 +1,11 @@
 """Time-domain simulation of the wagon at constant speed with flange-contact events.
 
-The 42-state model of ``solver.nonlinear.model`` is integrated with ``scipy.integrate.solve_ivp``
-(LSODA by default: the bolster-carbody yaw damper C_Sψ = 5e7 N·m·s/rad on I_BZ = 548 kg·m² and
-the massless rails, K_R/C_R = 1e3 s⁻¹, make it stiff). The contact mode of each wheel (tread, or
-tread + flange) is fixed within a segment; a terminal event ends the segment where a wheel
-reaches the flange clearance (onset), its flange load falls to zero (release) or its rail
-deflects by more than y_FCTOL (flange climb, outside the paper's model: the run stops).
+The 42-state model of ``solver.nonlinear.model`` is integrated by the compiled Rosenbrock-W
+integrator of ``solver.nonlinear.integrator`` (stiff: the bolster-carbody yaw damper
+C_Sψ = 5e7 N·m·s/rad on I_BZ = 548 kg·m² and the massless rails, K_R/C_R = 1e3 s⁻¹). The
+contact mode of each wheel (tread, or tread + flange) switches at events: a wheel reaches the
+flange clearance (onset), its flange load falls to zero (release), or its rail deflects by
+more than y_FCTOL (flange climb, outside the paper's model: the run stops there).
 """
 
 from __future__ import annotations
@@ -14,15 +14,15 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-from scipy.integrate import solve_ivp
-
-from solver.nonlinear import model
+from solver.nonlinear import integrator, model
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
 from solver.nonlinear.limit_cycle import Oscillation, measure_oscillation
 from solver.spec.freight import FreightWagonSpec
 
 EventKind = Literal["onset", "release", "climb"]
+MAX_EVENTS = 100_000
+"""Contact transitions one run can record (a flange cycle makes ≈60 per simulated second)."""
 
 
 @dataclass(frozen=True)
@@ -91,39 +91,14 @@ def laterally_shifted(x: np.ndarray, displacement: float) -> np.ndarray:
     return shifted
 
 
-class _Events:
-    """The three event functions of solve_ivp, sharing one margin evaluation per (t, x)."""
-
-    def __init__(self, p: np.ndarray, mode: np.ndarray):
-        self.p, self.mode = p, mode
-        self._key: tuple[float, bytes] | None = None
-        self._margins: tuple[np.ndarray, ...] = ()
-        self.functions = [self._event(k) for k in range(3)]
-
-    def margins(self, t: float, x: np.ndarray) -> tuple[np.ndarray, ...]:
-        key = (t, x.tobytes())
-        if key != self._key:
-            self._key, self._margins = key, model.contact_margins(x, self.p, self.mode)
-        return self._margins
-
-    def _event(self, k: int):
-        def event(t: float, x: np.ndarray) -> float:
-            return float(np.min(self.margins(t, x)[k]))
-
-        event.terminal = True
-        event.direction = -1
-        return event
-
-
 def simulate(
     spec: FreightWagonSpec,
     speed: float,
     duration: float,
     initial_lateral_displacement: float = 0.005,
     sample_rate: float = 200.0,
-    method: str = "LSODA",
-    rtol: float = 1e-6,
-    atol: float = 1e-9,
+    rtol: float = 1e-4,
+    atol: float = 1e-7,
     max_step: float = 5e-3,
     initial_state: np.ndarray | None = None,
     initial_mode: np.ndarray | None = None,
@@ -155,34 +130,22 @@ def simulate(
     if initial_mode is not None:
         mode[:] = initial_mode
     grid = np.arange(0.0, duration + 0.5 / sample_rate, 1.0 / sample_rate)
-    times, samples = [grid[:1]], [x[:, None]]
-    events: list[FlangeEvent] = []
-    t, climbed = 0.0, False
-    while t < duration and not climbed:
-        watcher = _Events(p, mode.copy())
-        segment = grid[(grid > t) & (grid <= duration)]
-        sol = solve_ivp(
-            lambda _t, y, m=watcher.mode: model.derivatives(y, p, m),
-            (t, duration), x, method=method, t_eval=segment, events=watcher.functions,
-            rtol=rtol, atol=atol, max_step=max_step,
-        )
-        if sol.status < 0:
-            raise RuntimeError(f"integration failed at t = {sol.t[-1]:.4f} s: {sol.message}")
-        if len(sol.t):
-            times.append(sol.t)
-            samples.append(sol.y)
-        x = sol.y[:, -1].copy() if len(sol.t) else x
-        if sol.status == 0:
-            break
-        kind_index = next(k for k, hits in enumerate(sol.t_events) if hits.size)
-        t, x = float(sol.t_events[kind_index][0]), sol.y_events[kind_index][0].copy()
-        wheel = int(np.argmin(watcher.margins(t, x)[kind_index]))
-        kind: EventKind = ("onset", "release", "climb")[kind_index]
-        events.append(FlangeEvent(t, wheel // 2 + 1, ("left", "right")[wheel % 2], kind))
-        climbed = kind == "climb"
-        mode[wheel] = 1 if kind == "onset" else 0
-    t_all = np.concatenate(times)
-    y_all = np.concatenate(samples, axis=1)
+    grid = grid[grid <= duration]
+    (samples, n_samples, event_times, event_wheels, event_kinds, n_events, x, mode, status,
+     t_end, *_) = integrator.integrate(x, mode, p, float(duration), grid, rtol, atol, max_step,
+                                       MAX_EVENTS)
+    if status < 0:
+        raise RuntimeError(f"integration failed at t = {t_end:.4f} s: "
+                           f"{integrator.STATUS_MESSAGES[status]}")
+    kinds: tuple[EventKind, ...] = ("onset", "release", "climb")
+    events = [FlangeEvent(float(time), int(wheel) // 2 + 1, ("left", "right")[wheel % 2],
+                          kinds[kind])
+              for time, wheel, kind in zip(event_times[:n_events], event_wheels[:n_events],
+                                           event_kinds[:n_events])]
+    climbed = status == integrator.CLIMBED
+    t_all, y_all = grid[:n_samples], samples[:n_samples].T
+    if climbed and t_all[-1] < t_end:
+        t_all, y_all = np.append(t_all, t_end), np.column_stack([y_all, x])
     states = dict(zip(S.state_labels(), y_all))
     lateral = states["wheelset1.lateral"]
     oscillation = measure_oscillation(

@@ -30,8 +30,8 @@ def run_reduced(name: str, tmp_path: Path, keep: dict[int, int]) -> list[dict]:
 def test_every_example_is_a_valid_study_file():
     from app.studies.schemas import StudyRequest
 
-    files = sorted(EXAMPLES.glob("table-5-*.json"))
-    assert len(files) == 12
+    files = sorted(EXAMPLES.glob("*.json"))
+    assert len(files) == 12 + 8  # Tables 5.1, 5.3, 5.5 x 4 trucks; Kanoje Figs. 1(a-c), 2-6
     for file in files:
         StudyRequest.model_validate(json.loads(file.read_text()))
 
@@ -57,3 +57,17 @@ def test_table_5_5_forced_steering_dissipates_less_than_conventional(tmp_path):
     total = {name: float(r["power [W]"]) + float(r["rear_power [W]"])
              for name, r in (("conv", conventional), ("fsr2", fsr2))}
     assert 0 < total["fsr2"] < total["conv"]
+
+
+@pytest.mark.slow
+def test_kanoje_fig_1b_reduced_matches_the_python_api(tmp_path):
+    """One point of the Fig. 1(b) sweep (K_py 1e6 N/m) through `raildyn study` is the
+    nonlinear critical speed of solver.nonlinear for the same wagon."""
+    from solver import presets
+    from solver.nonlinear import critical_speed
+
+    (row,) = run_reduced("kanoje-fig-1b", tmp_path, {0: 1, 1: 1})
+    wagon = presets.load("indian-freight-empty").with_overrides({
+        "primary.longitudinal_damping": 3.6e4, "primary.lateral_stiffness": 1e6})
+    expected = critical_speed(wagon).critical_speed
+    assert float(row["critical_speed [m/s]"]) == pytest.approx(expected, rel=1e-9)

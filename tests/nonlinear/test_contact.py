@@ -4,6 +4,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from solver.nonlinear import contact as C
 from solver.nonlinear import parameters as P
 from solver.nonlinear.contact import _creep, wheelset_contact
 
@@ -52,13 +53,12 @@ def test_saturated_creep_never_exceeds_adhesion(wagon, state, speed, load, flang
     p = P.pack(wagon, speed)
     side = np.array([1.0, -1.0])
     angle = np.array([p[P.TREAD_CONTACT_ANGLE] + flange_angle, p[P.TREAD_CONTACT_ANGLE]])
-    radius = np.array([0.5 + 0.125 * y, 0.5 - 0.125 * y])
     phi = 0.125 * y / 0.717
-    c, s = np.cos(angle + side * phi), np.sin(angle + side * phi)
-    out = [np.zeros(2) for _ in range(5)]
-    normal = np.array([load, 0.5 * load])
-    _creep(side, radius, c, s, np.full(2, ydot), normal, phi, 0.125 * ydot / 0.717, psi,
-           psidot, p, *out)
-    cx, cy = out[0], out[1]
-    in_plane = np.hypot(cx, cy / c)
+    w = np.zeros((12, 2))
+    w[C.SIDE] = side
+    w[C.RADIUS] = [0.5 + 0.125 * y, 0.5 - 0.125 * y]
+    w[C.COS], w[C.SIN] = np.cos(angle + side * phi), np.sin(angle + side * phi)
+    normal = w[C.NORMAL] = np.array([load, 0.5 * load])
+    _creep(w, ydot, phi, 0.125 * ydot / 0.717, psi, psidot, p)
+    in_plane = np.hypot(w[C.CX], w[C.CY] / w[C.COS])
     assert np.all(in_plane <= wagon.wheel_rail.friction_coefficient * normal * (1 + 1e-12) + 1e-9)
