@@ -17,6 +17,7 @@ import numpy as np
 from numba import njit
 
 from solver.creep import heuristic
+from solver.nonlinear import dense
 from solver.nonlinear import parameters as P
 
 LOAD_TOLERANCE = 1e-6
@@ -26,33 +27,6 @@ where the pass count changed, which spoilt the finite-difference Jacobian of the
 and cut its steps 5×."""
 LOAD_ITERATIONS = 30
 """Upper bound on those iterations."""
-
-@njit(cache=True)
-def _inverse(matrix: np.ndarray) -> np.ndarray:
-    """Inverse of the 2-4 × 2-4 balance matrix by Gauss-Jordan elimination, partial pivoting."""
-    n = matrix.shape[0]
-    a = matrix.copy()
-    inverse = np.eye(n)
-    for col in range(n):
-        pivot = col
-        for row in range(col + 1, n):
-            if abs(a[row, col]) > abs(a[pivot, col]):
-                pivot = row
-        for k in range(n):
-            a[col, k], a[pivot, k] = a[pivot, k], a[col, k]
-            inverse[col, k], inverse[pivot, k] = inverse[pivot, k], inverse[col, k]
-        scale = 1.0 / a[col, col]
-        for k in range(n):
-            a[col, k] *= scale
-            inverse[col, k] *= scale
-        for row in range(n):
-            if row != col:
-                factor = a[row, col]
-                for k in range(n):
-                    a[row, k] -= factor * a[col, k]
-                    inverse[row, k] -= factor * inverse[col, k]
-    return inverse
-
 
 # Rows of the per-patch work array of ``wheelset_contact``.
 SIDE, RADIUS, COS, SIN, FLANGE, CX, CY, CZ, MY, MZ, NORMAL, RHS = range(12)
@@ -166,7 +140,8 @@ def _creep(w, slip, phi, phidot, psi, psidot, p):
 
 @njit(cache=True)
 def _solve_loads(w, inverse):
-    """w[NORMAL] = inverse @ w[RHS]; returns the largest change of a load, N."""
+    """w[NORMAL] = inverse @ w[RHS] (the balance solved for the patch normal loads); returns
+    the largest change of a load, N."""
     n = w.shape[1]
     change = 0.0
     for row in range(n):
@@ -198,7 +173,7 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
     w = _patches(y, rail_left, rail_right, flange_left, flange_right, phi, p)
     reaction_left = -(p[P.RAIL_DAMPING] * ydot + p[P.RAIL_STIFFNESS] * rail_left)
     reaction_right = -(p[P.RAIL_DAMPING] * ydot + p[P.RAIL_STIFFNESS] * rail_right)
-    inverse = _inverse(_balance_matrix(w, flange_left, flange_right, p))
+    inverse = dense.inverse(_balance_matrix(w, flange_left, flange_right, p))
     _balance_rhs(w, psi, psidot, flange_left, flange_right, reaction_left, reaction_right, p)
     _solve_loads(w, inverse)
     for _ in range(LOAD_ITERATIONS):

@@ -2,8 +2,8 @@
 
 Method (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
-   eigenvector) scaled so that the largest wheelset excursion is 0.9 y_FC, and run in 2 s
-   pieces until it hunts on a limit cycle (the start speed is above the linear critical speed,
+   eigenvector) scaled so that the largest wheelset excursion is 0.9 y_FC, and run in
+   ``duration``-second pieces until it hunts on a limit cycle (the start speed is above the linear critical speed,
    where the centred state is unstable, so it must);
 2. the speed is lowered in steps of ``speed_step``; each run starts from the final state and
    contact modes of the previous one and lasts ``duration`` s;
@@ -11,7 +11,10 @@ Method (speed ramp-down in steps, a numerical continuation of the stable hunting
    5 % from the first to the second half of the run), the interval between the last persisting
    and the first decaying speed is bisected down to ``tolerance``, always starting from the
    last persisting cycle.
-The nonlinear critical speed is the lowest speed at which the cycle persists: the fold of the
+Above the linear critical speed the centred state is unstable, so the motion cannot die out:
+a run there that leaves the flange cycle has jumped to a smaller cycle (the supercritical
+branch of another mode, e.g. at K_PY = 1e6 N/m), and the ramp goes on from it.
+The nonlinear critical speed is the lowest speed at which a cycle persists: the fold of the
 stable branch of the bifurcation diagram, or the Hopf point if that branch reaches it.
 """
 
@@ -43,7 +46,8 @@ class BranchPoint:
     frequency: float | None
     """Hz"""
     persistent: bool
-    """True on the stable limit-cycle branch, False where the motion decays"""
+    """True where the motion persists (on a limit cycle, or above the linear critical speed,
+    where the centred state is unstable), False where it decays"""
     flange_contacts: int
     """Flange onsets during the run"""
 
@@ -91,9 +95,9 @@ def settle_on_limit_cycle(
     return run, elapsed
 
 
-def _point(run: SimulationResult) -> BranchPoint:
+def _point(run: SimulationResult, persistent: bool) -> BranchPoint:
     cycle = run.limit_cycle
-    return BranchPoint(run.speed, cycle.amplitude, cycle.frequency, cycle.persistent,
+    return BranchPoint(run.speed, cycle.amplitude, cycle.frequency, persistent,
                        sum(e.kind == "onset" for e in run.flange_events))
 
 
@@ -102,36 +106,41 @@ def critical_speed(
     speed_start: float | None = None,
     speed_step: float = 2.5,
     tolerance: float = 0.25,
-    duration: float = 2.0,
+    duration: float = 8.0,
     settle: float = 16.0,
     speed_min: float = 5.0,
 ) -> NonlinearCriticalSpeed:
     """Nonlinear critical speed (m/s) and the stable branch of the bifurcation diagram.
 
     ``speed_start`` defaults to 1.15 × the linear critical speed; at most ``settle`` s are run
-    there (``settle_on_limit_cycle``) before the ramp-down.
+    there (``settle_on_limit_cycle``) before the ramp-down. Next to the fold a cycle decays
+    slowly, so short runs place the fold too low: for the preset 39.35, 39.51, 39.82, 39.94,
+    40.02 m/s with ``duration`` 2, 4, 8, 16, 32 s (default 8 s).
     """
     linear = linear_critical_speed(spec).critical_speed
     start = speed_start or (1.15 * linear if linear else None)
     if start is None:
         return NonlinearCriticalSpeed(None, linear)
     first, _ = settle_on_limit_cycle(spec, start, duration, settle)
-    branch = [_point(first)]
+    branch = [_point(first, first.limit_cycle.persistent)]
     if not first.limit_cycle.persistent:
         return NonlinearCriticalSpeed(None, linear, branch)
     last = first
 
+    def holds(run: SimulationResult) -> bool:
+        return not run.climbed and (run.limit_cycle.persistent or run.speed > linear)
+
     def step(speed: float) -> SimulationResult:
         run = simulate(spec, speed, duration, initial_state=last.final_state,
                        initial_mode=last.final_mode, window=0.5 * duration)
-        branch.append(_point(run))
+        branch.append(_point(run, holds(run)))
         return run
 
     upper, lower = start, None
     speed = start - speed_step
     while speed >= speed_min:
         run = step(speed)
-        if not run.limit_cycle.persistent or run.climbed:
+        if not holds(run):
             lower = speed
             break
         upper, last = speed, run
@@ -141,7 +150,7 @@ def critical_speed(
     while upper - lower > tolerance:
         middle = 0.5 * (upper + lower)
         run = step(middle)
-        if run.limit_cycle.persistent and not run.climbed:
+        if holds(run):
             upper, last = middle, run
         else:
             lower = middle

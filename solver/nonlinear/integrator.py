@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from solver.nonlinear import model
+from solver.nonlinear import dense, model
 from solver.nonlinear import states as S
 
 GAMMA = 0.435866521508459
@@ -135,48 +135,6 @@ def _error_norm(error, x0, x1, rtol, atol):
 
 
 @njit(cache=True)
-def _lu_factor(a):
-    """In-place LU factorisation with partial pivoting (Doolittle); returns the row order."""
-    n = a.shape[0]
-    order = np.arange(n)
-    for col in range(n):
-        pivot = col
-        for row in range(col + 1, n):
-            if abs(a[row, col]) > abs(a[pivot, col]):
-                pivot = row
-        if pivot != col:
-            for k in range(n):
-                a[col, k], a[pivot, k] = a[pivot, k], a[col, k]
-            order[col], order[pivot] = order[pivot], order[col]
-        inverse_pivot = 1.0 / a[col, col]
-        for row in range(col + 1, n):
-            factor = a[row, col] * inverse_pivot
-            a[row, col] = factor
-            if factor != 0.0:
-                for k in range(col + 1, n):
-                    a[row, k] -= factor * a[col, k]
-    return order
-
-
-@njit(cache=True)
-def _lu_solve(lu, order, b):
-    """Solve (LU) x = b[order] for the factors of ``_lu_factor``."""
-    n = b.size
-    x = np.empty(n)
-    for row in range(n):
-        total = b[order[row]]
-        for k in range(row):
-            total -= lu[row, k] * x[k]
-        x[row] = total
-    for row in range(n - 1, -1, -1):
-        total = x[row]
-        for k in range(row + 1, n):
-            total -= lu[row, k] * x[k]
-        x[row] = total / lu[row, row]
-    return x
-
-
-@njit(cache=True)
 def _iteration_matrix(jac, h):
     """LU factors of I − hγJ reduced to the velocities and rails.
 
@@ -195,7 +153,7 @@ def _iteration_matrix(jac, h):
             if col < nq:
                 w[row, col] -= c * c * jac[nq + row, col]
         w[row, row] += 1.0
-    order = _lu_factor(w)
+    order = dense.lu_factor(w)
     return w, order
 
 
@@ -212,7 +170,7 @@ def _solve_stage(lu, order, jac, h, r):
             total += jac[nq + row, col] * r[col]
         reduced[row] += c * total
     k = np.empty(n)
-    k[nq:] = _lu_solve(lu, order, reduced)
+    dense.lu_solve(lu, order, reduced, k[nq:])
     for row in range(nq):
         k[row] = r[row] + c * k[nq + row]
     return k

@@ -128,7 +128,10 @@ def _nonlinear(specs: dict[int, SpecModel], rows: list[dict]) -> None:
         result = nonlinear.critical_speed(spec)
         rows[k]["critical_speed"] = result.critical_speed
         rows[k]["linear_critical_speed"] = result.linear_critical_speed
-        if result.critical_speed is None:
+        if result.linear_critical_speed is None:
+            rows[k]["error"] = ("linearly stable up to 100 m/s: no speed to start the "
+                                "ramp-down from")
+        elif result.critical_speed is None:
             rows[k]["error"] = "no persisting limit cycle at the start speed"
 
 

@@ -1,13 +1,23 @@
-"""Critical speeds of the freight wagon and the parameter trends of Kanoje et al. (2017) S6."""
+"""Critical speeds of the freight wagon and the parameter trends of Kanoje et al. (2017) S6.
+
+The trends compare nonlinear critical speeds (the paper's figures come from simulation);
+docs/validation.md tabulates them next to the linear ones.
+"""
 
 import pytest
 
 from solver.nonlinear import critical_speed, linear_critical_speed
 
 
-def _linear(spec, **overrides):
+def _nonlinear(spec, **overrides):
     changed = spec.with_overrides(overrides) if overrides else spec
-    return linear_critical_speed(changed, 5.0, 150.0, 30).critical_speed
+    return critical_speed(changed).critical_speed
+
+
+@pytest.fixture(scope="module")
+def preset_speed(wagon):
+    """Nonlinear critical speed of the preset (39.82 m/s)."""
+    return _nonlinear(wagon)
 
 
 def test_linear_critical_speed_exists(wagon):
@@ -18,9 +28,10 @@ def test_linear_critical_speed_exists(wagon):
 
 @pytest.mark.slow
 def test_flange_cycle_persists_below_the_hopf_point(wagon):
-    """Subcritical hunting: the flange-contact cycle outlives the linear critical speed."""
+    """Subcritical hunting: the flange-contact cycle outlives the linear critical speed. The
+    paper's optimum (K_PX 3.6e6, K_PY 3.6e7 N/m, the preset) is stable at 35 m/s."""
     result = critical_speed(wagon)
-    assert result.critical_speed < result.linear_critical_speed - 2.0
+    assert 35.0 < result.critical_speed < result.linear_critical_speed - 2.0
     persistent = [b for b in result.branch if b.persistent]
     decaying = [b for b in result.branch if not b.persistent]
     assert persistent and decaying
@@ -31,31 +42,57 @@ def test_flange_cycle_persists_below_the_hopf_point(wagon):
 
 def test_kpx_above_1e7_lowers_the_critical_speed(wagon):
     """S6: 'the value of Kpx and Kpy more than 1e7 decreases the critical speed' (Kpx)."""
-    assert _linear(wagon, **{"primary.longitudinal_stiffness": 1e8}) < _linear(
-        wagon, **{"primary.longitudinal_stiffness": 3e7})
+    assert _nonlinear(wagon, **{"primary.longitudinal_stiffness": 3e7}) < _nonlinear(
+        wagon, **{"primary.longitudinal_stiffness": 1e7}) - 2.0
 
 
-@pytest.mark.xfail(strict=True, reason="this model: Kpy above 1e7 raises V_c slightly "
-                   "(docs/validation.md, trends)")
+@pytest.mark.xfail(strict=True, reason="this model, preset K_px: V_c rises slightly from "
+                   "Kpy 1e7 to 1e8 (39.3 -> 39.8 m/s; docs/validation.md, trends)")
 def test_kpy_above_1e7_lowers_the_critical_speed(wagon):
-    assert _linear(wagon, **{"primary.lateral_stiffness": 1e8}) < _linear(wagon)
+    assert _nonlinear(wagon, **{"primary.lateral_stiffness": 1e8}) < _nonlinear(
+        wagon, **{"primary.lateral_stiffness": 1e7})
 
 
 @pytest.mark.xfail(strict=True, reason="this model: V_c falls with C_px (docs/validation.md)")
-def test_critical_speed_grows_with_cpx(wagon):
+def test_critical_speed_grows_with_cpx(wagon, preset_speed):
     """S6, Fig. 2."""
-    assert _linear(wagon, **{"primary.longitudinal_damping": 1e5}) > _linear(wagon)
+    assert _nonlinear(wagon, **{"primary.longitudinal_damping": 1e5}) > preset_speed
 
 
 @pytest.mark.xfail(strict=True, reason="this model: C_py has no effect on V_c "
                    "(docs/validation.md)")
-def test_critical_speed_grows_with_cpy(wagon):
+def test_critical_speed_grows_with_cpy(wagon, preset_speed):
     """S6, Figs. 3-4."""
-    assert _linear(wagon, **{"primary.lateral_damping": 3.6e4}) > _linear(wagon) + 0.5
+    assert _nonlinear(wagon, **{"primary.lateral_damping": 3.6e4}) > preset_speed + 0.5
 
 
 @pytest.mark.xfail(strict=True, reason="this model: V_c rises again with excess K_sy "
                    "(docs/validation.md)")
-def test_excess_ksy_lowers_the_critical_speed(wagon):
+def test_excess_ksy_lowers_the_critical_speed(wagon, preset_speed):
     """S6, Fig. 5."""
-    assert _linear(wagon, **{"secondary.lateral_stiffness": 3e7}) < _linear(wagon)
+    assert _nonlinear(wagon, **{"secondary.lateral_stiffness": 3e7}) < preset_speed
+
+
+def test_critical_speed_never_exceeds_the_hopf_point(wagon):
+    """At K_PY = 1e6 N/m the flange cycle folds above the Hopf point (18.9 m/s); between the
+    two the motion falls onto a small cycle, so the critical speed is near the Hopf point
+    (slightly below: there the small cycle decays slower than the criterion resolves)."""
+    result = critical_speed(wagon.with_overrides({"primary.lateral_stiffness": 1e6}))
+    hopf = result.linear_critical_speed
+    assert hopf - 1.0 < result.critical_speed < hopf + 0.25
+
+
+@pytest.mark.slow
+def test_kpy_above_1e7_lowers_the_critical_speed_with_stiff_kpx(wagon):
+    """S6 holds for the K_PX = 3e7 N/m family (Fig. 1): 46.1 m/s at K_PY 1e7, 40.4 at 1e8."""
+    stiff = {"primary.longitudinal_stiffness": 3e7}
+    assert _nonlinear(wagon, **stiff, **{"primary.lateral_stiffness": 1e8}) < _nonlinear(
+        wagon, **stiff, **{"primary.lateral_stiffness": 1e7}) - 2.0
+
+
+@pytest.mark.slow
+def test_cpy_raises_the_critical_speed_with_soft_kpy(wagon):
+    """Figs. 3-4 hold for K_PY = 1e6 N/m: 18.2 m/s at C_PY 3.6e3, 33.5 at 3.6e4."""
+    soft = {"primary.lateral_stiffness": 1e6}
+    assert _nonlinear(wagon, **soft, **{"primary.lateral_damping": 3.6e4}) > _nonlinear(
+        wagon, **soft) + 5.0
