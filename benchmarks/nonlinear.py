@@ -6,13 +6,13 @@ from __future__ import annotations
 
 import json
 import tempfile
-import time
 from pathlib import Path
 
 import httpx
 import numpy as np
 
 from benchmarks.service import _server, _wait
+from benchmarks.studies import _study
 from benchmarks.timing import median_seconds
 from solver import presets
 from solver.nonlinear import critical_speed, linear_critical_speed, linearize, simulate
@@ -21,24 +21,12 @@ from solver.nonlinear.critical_speed import hunting_disturbance
 from solver.nonlinear.model import derivatives
 from solver.nonlinear.simulation import centred_state
 
-
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 POLL_S = 0.25
 """Status polls of the sweep; at the 50 ms of the other studies' benchmarks the API server
 took a share of the two cores from the workers (jobs ran ≈1.4× slower)."""
-
-
-def _run_study(url: str, body: dict) -> tuple[float, dict]:
-    start = time.perf_counter()
-    response = httpx.post(f"{url}/studies", json=body, timeout=60)
-    response.raise_for_status()
-    location = url + response.headers["location"]
-    while (study := httpx.get(location, timeout=60).json())["status"] not in ("succeeded",
-                                                                                "failed"):
-        time.sleep(POLL_S)
-    return time.perf_counter() - start, study["progress"]
 
 
 def service_sweep() -> list[dict]:
@@ -52,7 +40,7 @@ def service_sweep() -> list[dict]:
             directory = Path(tmp)
             with _server(f"sqlite:///{directory / 'sweep.db'}", directory, workers) as url:
                 _wait(lambda: httpx.get(f"{url}/ready").json().get("workers") == workers, 60)
-                elapsed[workers], progress = _run_study(url, body)
+                elapsed[workers], progress = _study(url, body, POLL_S)
         rows.append({"case": f"10-point nonlinear critical-speed sweep, {workers} worker(s)",
                      "median_s": elapsed[workers], "target_s": None, **progress})
     rows[-1]["speedup_vs_1_worker"] = elapsed[1] / elapsed[2]

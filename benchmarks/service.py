@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import asyncio
 import json
-import random
 import os
+import random
 import signal
 import socket
 import statistics
@@ -63,12 +63,12 @@ def _process(*args: str, log: Path) -> Iterator[subprocess.Popen]:
             proc.wait(30)
 
 
-def _wait(predicate, timeout: float) -> None:  # type: ignore[no-untyped-def]
+def _wait(predicate, timeout: float, poll: float = 0.05) -> None:  # type: ignore[no-untyped-def]
     deadline = time.monotonic() + timeout
     while not predicate():
         if time.monotonic() > deadline:
             raise TimeoutError("benchmark setup timed out")
-        time.sleep(0.05)
+        time.sleep(poll)
 
 
 def _up(url: str) -> bool:

@@ -15,13 +15,13 @@ from benchmarks.service import _server, _wait, study_10k
 BASE = {"preset": "mit-conventional-new"}
 
 
-def _study(url: str, body: dict) -> tuple[float, dict]:
+def _study(url: str, body: dict, poll: float = 0.05) -> tuple[float, dict]:
     start = time.perf_counter()
     response = httpx.post(f"{url}/studies", json=body, timeout=60)
     response.raise_for_status()
     location = url + response.headers["location"]
     _wait(lambda: httpx.get(location, timeout=60).json()["status"] in ("succeeded", "failed"),
-          600)
+          600, poll)
     return time.perf_counter() - start, httpx.get(location, timeout=60).json()["progress"]
 
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+
 from solver.nonlinear import integrator, model
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
