@@ -141,9 +141,10 @@ def ramp_critical_speed(
     last = first
 
     def holds(run: SimulationResult) -> bool:
-        # linear is None only with an explicit speed_start on a linearly stable wagon
-        return not run.climbed and (_cycle(run).persistent
-                                    or run.speed > linear)  # type: ignore[operator]
+        # linear is None with an explicit speed_start on a linearly stable wagon: then only
+        # a persisting cycle holds (no speed is known to be above the Hopf point)
+        above_hopf = linear is not None and run.speed > linear
+        return not run.climbed and (_cycle(run).persistent or above_hopf)
 
     def step(speed: float) -> SimulationResult:
         run = simulate(spec, speed, duration, initial_state=last.final_state,

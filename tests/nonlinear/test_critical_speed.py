@@ -5,9 +5,11 @@ simulation; docs/validation.md tabulates them next to the linear ones and the co
 folds); tests/nonlinear/test_continuation.py covers the default method.
 """
 
+import importlib
+
 import pytest
 
-from solver.nonlinear import critical_speed, linear_critical_speed
+from solver.nonlinear import LinearStability, critical_speed, linear_critical_speed
 
 
 def _nonlinear(spec, **overrides):
@@ -98,3 +100,19 @@ def test_cpy_raises_the_critical_speed_with_soft_kpy(wagon):
     soft = {"primary.lateral_stiffness": 1e6}
     assert _nonlinear(wagon, **soft, **{"primary.lateral_damping": 3.6e4}) > _nonlinear(
         wagon, **soft) + 5.0
+
+
+def test_ramp_from_an_explicit_start_on_a_linearly_stable_wagon(wagon, monkeypatch):
+    """With ``speed_start`` given and no linear critical speed (stable over the scan grid),
+    only a persisting cycle holds: the ramp must end at the lowest persisting speed instead
+    of comparing a speed with None. The linear scan is replaced by 'stable everywhere' so
+    that the preset (whose flange cycle persists from 45 m/s down to ≈40 m/s) can serve."""
+    module = importlib.import_module("solver.nonlinear.critical_speed")  # the package
+    # re-exports a function of the same name
+    monkeypatch.setattr(module, "linear_critical_speed",
+                        lambda spec: LinearStability(None, None, [], [], []))
+    result = module.ramp_critical_speed(wagon, speed_start=45.0, tolerance=1.0, duration=4.0)
+    assert result.linear_critical_speed is None
+    assert 37.0 < result.critical_speed < 42.0
+    decaying = [b for b in result.branch if not b.persistent]
+    assert decaying and max(b.speed for b in decaying) < result.critical_speed
