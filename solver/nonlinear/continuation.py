@@ -22,6 +22,11 @@ state), T_H = 2π/ω_H and the tangent τ₀ = (Re v, 0, 0) of its hunting eigen
 (phased so that y_W1 = 0 with ẏ_W1 > 0 on the section): the first step is the orbit of
 amplitude ≈Δs₀ along the eigenvector.
 
+Start from an attractor (``start``): where the branch from the Hopf point never restabilises
+(K_PX ≥ 1e7 N/m: it zig-zags unstable through flange grazings), the cycle a simulation hunts
+on — the ramp's lowest persisting one — is converged by Newton at its speed with the
+full-period map (it need not be R-symmetric) and followed towards lower speeds to its fold.
+
 Folds (saddle-node of cycles) are where the speed component of τ changes sign between two
 points; the fold speed is the extremum of the cubic Hermite interpolant of V(s) through
 them. A change in the number of flange impacts per period along the branch (a grazing
@@ -36,7 +41,7 @@ from __future__ import annotations
 import contextlib
 import math
 from dataclasses import dataclass
-from typing import cast
+from typing import Literal, cast
 
 import numpy as np
 from pydantic import BaseModel, Field
@@ -66,6 +71,9 @@ AMPLITUDE_UNKNOWN = int(np.flatnonzero(shooting.FREE == S.VELOCITY + shooting.SE
 """Index in u of ẏ_W1(0), the orbit's amplitude measure on the section."""
 CRITICAL_SPEED_FOUND = "critical speed found"
 """Start of ``BifurcationDiagram.stopped`` when ``stop_at_critical_speed`` ended the run."""
+STABILITY_RESOLUTION = 0.02
+"""m/s: the step into the first unstable orbit of an attractor's branch is halved until the
+stable and the unstable orbit are this close in speed."""
 SUPERCRITICAL_MARGIN = 1.0
 """m/s: a stable branch from the Hopf point followed this far up gives critical = V_H."""
 BODIES = {
@@ -134,6 +142,9 @@ class BifurcationDiagram(BaseModel):
         description="Lowest fold at which the branch turns up in speed and becomes stable (the "
                     "saddle-node of the stable hunting cycle), m/s; null if none was passed")
     stopped: str = Field(description="Why the continuation ended")
+    origin: Literal["hopf", "attractor"] = Field(
+        default="hopf", description="hopf: the branch followed from the Hopf point; "
+        "attractor: from a simulated hunting cycle (the ramp's), towards lower speeds")
     full_jacobians: int = Field(description="Full shooting Jacobians computed (cost measure)")
 
     def branches(self) -> list[Branch]:
@@ -177,6 +188,8 @@ class _Continuation:
         self.hopf_period = 2.0 * np.pi / self.omega
         self.scale = shooting.state_scale(self.p, self.omega)
         self.rtol, self.tolerance = rtol, tolerance
+        self.symmetric = True
+        """Orbits by the half-period map (R-symmetric), else by the full-period one"""
         self.atol = 1e-3 * rtol * self.p[P.FLANGE_CLEARANCE]
         shape = (vector / vector[shooting.SECTION] * -1j).real
         centre = centred_state(self.p)
@@ -212,7 +225,7 @@ class _Continuation:
             run = shooting.replayed(grid, x0, p, period)
         if run is None:
             run = shooting.half_period(x0, start_mode, p, period, self.rtol, self.atol,
-                                       self.max_step(period))
+                                       self.max_step(period), self.symmetric)
         return run, run.residual_state / self.scale
 
     @staticmethod
@@ -272,12 +285,12 @@ def _correct(family: _Continuation, prediction: np.ndarray, mode: np.ndarray,
     for iteration in range(1, MAX_ITERATIONS + 1):
         run, residual = family.evaluate(u, mode, grid)
         grid = run
-        mode = shooting.reflect_mode(run.end_mode)
+        mode = run.start_mode_next
         consistent = np.array_equal(mode, run.mode)
         if (consistent and iteration > 1
                 and np.max(np.abs(residual)) <= NEWTON_TOLERANCE * family.tolerance):
             check, check_residual = family.evaluate(u, mode)
-            if (np.array_equal(shooting.reflect_mode(check.end_mode), check.mode)
+            if (np.array_equal(check.start_mode_next, check.mode)
                     and np.max(np.abs(check_residual)) <= family.tolerance):
                 return u, check, iteration, system[:-1]
             grid, residual = check, check_residual
@@ -343,17 +356,21 @@ class _Tracer:
         self.folds: list[Fold] = []
         self.lower_folds: list[tuple[float, int]] = []
         """(speed, index of the point after) of folds where the branch turns up in speed
-        into stable orbits"""
+        with stable orbits on one side (into them from the Hopf point; out of them when
+        followed down from an attractor)"""
         self.grazing: list[float] = []
+        self.from_attractor = False
+        """The branch starts from an attractor's orbit (and is followed to lower speeds)"""
 
     def measure(self, state: _State, states_jacobian: np.ndarray | None) -> OrbitPoint:
-        """The orbit's amplitudes (a sampled half period), residual, flange onsets and, given
+        """The orbit's amplitudes (a sampled map interval), residual, flange onsets and, given
         ∂H/∂x₀, its Floquet multipliers."""
         family = self.family
         _, period, speed, p = family.split(state.u)
         run = cast(shooting.HalfPeriod, state.run)  # only the Hopf start has no run
-        samples = np.linspace(0.0, 0.5 * period, 401)
-        out = integrator.integrate(run.start, run.mode, p, 0.5 * period, samples, family.rtol,
+        interval = shooting.duration(period, run.symmetric)
+        samples = np.linspace(0.0, interval, 401)
+        out = integrator.integrate(run.start, run.mode, p, interval, samples, family.rtol,
                                    family.atol, family.max_step(period), shooting.MAX_EVENTS)
         history = np.abs(out[0][:out[1]])
         amplitudes = {name: float(history[:, k].max()) for name, k in BODIES.items()}
@@ -361,7 +378,7 @@ class _Tracer:
         point = OrbitPoint(
             speed=speed, period=period, amplitude=amplitudes["wheelset1"], amplitudes=amplitudes,
             stable=None, largest_multiplier=None, multipliers=None,
-            trivial_multiplier_error=None, residual=residual, flange_onsets=2 * run.onsets,
+            trivial_multiplier_error=None, residual=residual, flange_onsets=run.onsets_per_period,
             arclength=state.arclength)
         if states_jacobian is not None:
             self.restate(states_jacobian, state, point)
@@ -374,7 +391,8 @@ class _Tracer:
         _, _, _, p = self.family.split(state.u)
         run = cast(shooting.HalfPeriod, state.run)  # only the Hopf start has no run
         flow = model.derivatives(run.start, p, run.mode) / self.family.scale
-        multipliers, trivial = shooting.floquet_multipliers(states_jacobian, flow)
+        multipliers, trivial = shooting.floquet_multipliers(states_jacobian, flow,
+                                                            run.symmetric)
         point.largest_multiplier = float(np.abs(multipliers[0]))
         point.stable = point.largest_multiplier < 1.0
         point.multipliers = [(float(m.real), float(m.imag)) for m in multipliers[:4]]
@@ -392,7 +410,8 @@ class _Tracer:
                         and len(self.points) > 1 else
                         self._fold(last, point, d0, d1, state.arclength - previous.arclength))
                 self.folds.append(fold)
-                if d1 > 0.0 and point.stable:
+                if d1 > 0.0 and (point.stable or last.stable):
+                    fold.stable_side = True
                     self.lower_folds.append((fold.speed, len(self.points)))
         self.points.append(point)
 
@@ -442,9 +461,13 @@ class _Tracer:
 
     def critical_speed_known(self) -> bool:
         """True once the branch has turned up at a fold into stable orbits, or (no fold yet)
-        risen stable ``SUPERCRITICAL_MARGIN`` above a supercritical Hopf point."""
+        risen stable ``SUPERCRITICAL_MARGIN`` above a supercritical Hopf point; from an
+        attractor, once an orbit is unstable (at a fold, or where a flange grazing or another
+        bifurcation ends the stable stretch without one)."""
         if self.lower_folds:
             return True
+        if self.from_attractor:
+            return self.points[-1].stable is False
         return (not self.folds and bool(self.points[0].stable)
                 and self.points[-1].speed >= self.family.hopf_speed + SUPERCRITICAL_MARGIN)
 
@@ -550,6 +573,76 @@ class _Follower:
             self.current.tangent = _tangent(self.current.jacobian, self.current.tangent)
 
 
+@dataclass(frozen=True)
+class Attractor:
+    """A state on (or close to) a stable hunting cycle, e.g. the end of a ramp run at
+    ``speed`` (m/s) in contact modes ``mode``: a start for a branch that the Hopf point's
+    does not reach (at K_PX ≥ 1e7 N/m the ramp hunts on orbits with all eight wheels
+    flanging, docs/validation.md)."""
+
+    state: np.ndarray
+    mode: np.ndarray
+    speed: float
+
+
+SECTION_RUN = 2.5
+"""s integrated from an attractor to find two section crossings (hunting at 1-5 Hz; the
+ramp's cycle can be of another mode than the Hopf point's: 2.1 Hz against 4.5 Hz at
+K_PX 3e7 N/m)."""
+SECTION_SAMPLES = 5001
+"""Samples of that run (0.5 ms apart)."""
+
+
+def _on_section(family: _Continuation, attractor: Attractor
+                ) -> tuple[np.ndarray, float, np.ndarray]:
+    """(state on the section y_W1 = 0 with ẏ_W1 > 0, period, modes) of the cycle through
+    ``attractor``: linear interpolation between samples at the first upward crossing of a
+    run of ``SECTION_RUN`` s; the period is the time between two such crossings."""
+    p = family.p.copy()
+    p[P.SPEED] = attractor.speed
+    times = np.linspace(0.0, SECTION_RUN, SECTION_SAMPLES)
+    out = integrator.integrate(attractor.state, attractor.mode, p, SECTION_RUN, times,
+                               family.rtol, family.atol, family.max_step(family.hopf_period),
+                               shooting.MAX_EVENTS)
+    if out[8] != integrator.FINISHED:
+        raise shooting.ShootingError("the attractor's run failed (a flange climb?)")
+    history = out[0][:out[1]]
+    y = history[:, shooting.SECTION]
+    up = np.flatnonzero((y[:-1] < 0.0) & (y[1:] >= 0.0))
+    if up.size < 2:
+        raise shooting.ShootingError("the attractor does not cross the centreline twice")
+    weights = -y[up] / (y[up + 1] - y[up])
+    crossings = times[up] + weights * (times[up + 1] - times[up])
+    x0 = history[up[0]] + weights[0] * (history[up[0] + 1] - history[up[0]])
+    x0[shooting.SECTION] = 0.0
+    mode = attractor.mode.copy()
+    for time, wheel, kind in zip(out[2][:out[5]], out[3][:out[5]], out[4][:out[5]],
+                                 strict=True):
+        if time <= crossings[0]:
+            mode[wheel] = kind == model.ONSET
+    return x0, float(crossings[1] - crossings[0]), shooting.consistent_mode(x0, p, mode)
+
+
+def _attractor_state(follower: _Follower, attractor: Attractor
+                     ) -> tuple[_State, np.ndarray]:
+    """The periodic orbit next to ``attractor`` by Newton at its speed (the corrector with
+    the speed as the step's parameter, a full Jacobian), with its tangent oriented towards
+    lower speeds and a fresh Jacobian; and its ∂H/∂x₀ (for the Floquet multipliers)."""
+    family = follower.family
+    x0, period, mode = _on_section(family, attractor)
+    u = family.unknowns(x0, period, attractor.speed)
+    run, _ = family.evaluate(u, mode)
+    jac = follower.full_jacobian(u, run)[0]
+    speed_axis = np.zeros(u.size)
+    speed_axis[-1] = 1.0
+    outcome = _correct(family, u, mode, jac, u, speed_axis, 0.0)
+    if outcome is None:
+        raise shooting.ShootingError("no periodic orbit converges from the attractor")
+    u, run = outcome[0], outcome[1]
+    jac, states = follower.full_jacobian(u, run)
+    return _State(u, _tangent(jac, -speed_axis), jac, run, 0.0, fresh=True), states
+
+
 def bifurcation_diagram(
     spec: FreightWagonSpec,
     speed_range: tuple[float, float] | None = None,
@@ -561,9 +654,11 @@ def bifurcation_diagram(
     tolerance: float = 1e-4,
     stop_at_critical_speed: bool = False,
     stability: str = "every point",
+    start: Attractor | None = None,
 ) -> BifurcationDiagram:
     """Follow the hunting orbits of ``spec`` from the Hopf point until the speed leaves
-    ``speed_range`` (m/s; default 0.5 V_H … 1.25 V_H), ``max_points`` orbits, a step below
+    ``speed_range`` (m/s; default 0.5 V_H … 1.25 V_H, the lower end halved from the start
+    speed if it is below V_H), ``max_points`` orbits, a step below
     ``min_step``, or — with ``stop_at_critical_speed`` — as soon as the branch turns up at a
     fold into stable orbits (or, from a supercritical Hopf point, has risen stable by
     ``SUPERCRITICAL_MARGIN``).
@@ -574,13 +669,24 @@ def bifurcation_diagram(
     at every orbit; ``"folds"`` only at the first orbit, just after each fold where the
     branch turns up in speed, and after a failed step (elsewhere the corrector's Broyden
     Jacobian, secant tangents, and ``stable`` is None): what the critical speed needs.
+
+    With ``start`` the branch is followed from the periodic orbit next to that attractor
+    (with its Floquet multipliers) towards lower speeds instead of from the Hopf point; its
+    fold is where the stable cycle ceases to exist.
     """
     if stability not in ("every point", "folds"):
         raise ValueError("stability must be 'every point' or 'folds'")
     family = _Continuation(spec, rtol, tolerance)
-    low, high = speed_range or (0.5 * family.hopf_speed, 1.25 * family.hopf_speed)
+    family.symmetric = start is None
+    lowest = family.hopf_speed if start is None else min(family.hopf_speed, start.speed)
+    low, high = speed_range or (0.5 * lowest, 1.25 * family.hopf_speed)
     tracer = _Tracer(family, secant=stability == "folds")
     follower = _Follower(family, tracer, stability == "every point", min_step)
+    if start is not None:
+        seed, seed_states = _attractor_state(follower, start)
+        tracer.add(seed, seed, tracer.measure(seed, seed_states))
+        tracer.from_attractor = True
+        follower.current, follower.mode = seed, cast(shooting.HalfPeriod, seed.run).mode
     step, stopped = first_step, "max_points"
     while len(tracer.points) < max_points:
         try:
@@ -603,6 +709,10 @@ def bifurcation_diagram(
         if states is None and (not tracer.points or turned_up):
             states = follower.stability_at(state)
         point = tracer.measure(state, states)
+        if (tracer.from_attractor and point.stable is False and step > 2.0 * min_step
+                and abs(point.speed - tracer.points[-1].speed) > STABILITY_RESOLUTION):
+            step *= 0.5  # bisect the end of the attractor's stable stretch
+            continue
         tracer.add(previous, state, point)
         # a state from advance() carries its run
         follower.current, follower.mode = state, cast(shooting.HalfPeriod, state.run).mode
@@ -612,12 +722,13 @@ def bifurcation_diagram(
             stopped = "speed left speed_range"
             break
         if stop_at_critical_speed and tracer.critical_speed_known():
-            stopped = CRITICAL_SPEED_FOUND + " (a fold into stable orbits, or a stable "
-            stopped += "supercritical branch)"
+            stopped = CRITICAL_SPEED_FOUND + (
+                " (the attractor's branch lost stability)" if start is not None else
+                " (a fold into stable orbits, or a stable supercritical branch)")
             break
     return BifurcationDiagram(
         hopf_speed=family.hopf_speed, hopf_frequency=family.omega / (2.0 * np.pi),
         points=tracer.points, folds=tracer.folds, grazing=tracer.grazing,
         critical_speed=tracer.critical_speed(), fold_speed=tracer.fold_speed(),
-        stopped=stopped,
+        stopped=stopped, origin="hopf" if start is None else "attractor",
         full_jacobians=follower.full_jacobians)

@@ -4,7 +4,11 @@
 ``method="continuation"``: ``solver.nonlinear.continuation.bifurcation_diagram`` follows the
 periodic orbits from the Hopf point and returns the lowest speed of a stable orbit — the
 fold (saddle-node) where the branch turns up into stable orbits — or the Hopf point if that
-is lower. Deterministic: no run length or persistence threshold enters.
+is lower. Deterministic: no run length or persistence threshold enters. Where that branch
+never restabilises (K_PY 1e6 N/m: it stops at a flange grazing; K_PX ≥ 1e7 N/m: it zig-zags
+unstable through grazings), the ramp runs and its lowest persisting cycle (then the next
+higher ones) is followed down to its fold by continuation from that attractor; only if that
+fails too is the ramp's own figure the result (``method="ramp"``).
 
 ``method="ramp"`` (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
@@ -32,11 +36,17 @@ import numpy as np
 
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
-from solver.nonlinear.continuation import CRITICAL_SPEED_FOUND, bifurcation_diagram
+from solver.nonlinear.continuation import (
+    CRITICAL_SPEED_FOUND,
+    Attractor,
+    BifurcationDiagram,
+    bifurcation_diagram,
+)
 from solver.nonlinear.limit_cycle import Oscillation
 from solver.nonlinear.linear_model import linear_critical_speed
 from solver.nonlinear.linearization import least_damped_mode, linearize
 from solver.nonlinear.result import BranchPoint, NonlinearCriticalSpeed
+from solver.nonlinear.shooting import ShootingError
 from solver.nonlinear.simulation import SimulationResult, centred_state, simulate
 from solver.spec.freight import FreightWagonSpec
 
@@ -88,11 +98,14 @@ def critical_speed(
     """Nonlinear critical speed (m/s) of ``spec`` by ``method``; ``ramp_options`` are those
     of :func:`ramp_critical_speed` (used by the ramp, and by the continuation's fallback).
 
-    When the continuation ends without reaching a stable orbit (``bifurcation.stopped``
-    says why: e.g. at K_PX ≥ 1e7 N/m the symmetric branch zig-zags through flange grazings
-    without restabilising, docs/validation.md), the result is the ramp's, with
-    ``method="ramp"`` and the partial diagram attached: an unstable branch alone does not
-    bound the critical speed."""
+    When the continuation from the Hopf point ends without reaching a stable orbit
+    (``bifurcation.stopped`` says why: e.g. at K_PX ≥ 1e7 N/m the symmetric branch zig-zags
+    through flange grazings without restabilising, docs/validation.md), the ramp runs and
+    the branch of its lowest persisting cycle is followed down to its fold
+    (``_fold_from_attractors``; ``bifurcation.origin == "attractor"``, the ramp's branch
+    attached). If no attractor's orbit converges, the result is the ramp's, with
+    ``method="ramp"`` and the partial diagram from the Hopf point attached: an unstable
+    branch alone does not bound the critical speed."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
     if method == "ramp":
         return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
@@ -104,12 +117,49 @@ def critical_speed(
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=None,
                                       method="continuation")
     if not diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
-        ramp = ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
-        return ramp.model_copy(update={"fold_speed": diagram.fold_speed,
-                                       "bifurcation": diagram})
+        ramp, seeds = _ramp(spec, **ramp_options)  # type: ignore[arg-type]
+        from_attractor = _fold_from_attractors(spec, seeds)
+        if from_attractor is None:
+            return ramp.model_copy(update={"fold_speed": diagram.fold_speed,
+                                           "bifurcation": diagram})
+        diagram = from_attractor
+        return NonlinearCriticalSpeed(
+            critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
+            linear_critical_speed=diagram.hopf_speed, branch=ramp.branch,
+            method="continuation", fold_speed=diagram.fold_speed, bifurcation=diagram)
     return NonlinearCriticalSpeed(
         critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
         method="continuation", fold_speed=diagram.fold_speed, bifurcation=diagram)
+
+
+SEED_SETTLE = 32.0
+"""s run at an attractor's speed before its orbit is converged by Newton (the ramp's runs
+end on a cycle converged to ≈0.3 % of y_FC; Newton needs it closer)."""
+SEED_TRIES = 3
+"""The ramp's lowest persisting cycles tried as starts of the continuation."""
+
+
+def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
+                          ) -> BifurcationDiagram | None:
+    """The branch of the ramp's lowest persisting cycle followed down by continuation
+    (full-period shooting: at K_PX 1e7 N/m that cycle is not R-symmetric; Floquet
+    multipliers at every orbit) until it loses stability — at its fold, or at a grazing
+    contact — or the next higher cycle's if its orbit does not converge or the 32 s run
+    shows the ramp's cycle decaying; None if none reaches an unstable orbit."""
+    for seed in seeds[:SEED_TRIES]:
+        settled = simulate(spec, seed.speed, SEED_SETTLE, initial_state=seed.state,
+                           initial_mode=seed.mode)
+        if settled.climbed or not _cycle(settled).persistent:
+            continue  # the ramp's run was a slow decay, not a cycle
+        start = Attractor(cast(np.ndarray, settled.final_state),
+                          cast(np.ndarray, settled.final_mode), seed.speed)
+        try:
+            diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, start=start)
+        except (ShootingError, ValueError):
+            continue
+        if diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
+            return diagram
+    return None
 
 
 def ramp_critical_speed(
@@ -129,6 +179,36 @@ def ramp_critical_speed(
     slowly, so short runs place the fold too low: for the preset 39.35, 39.51, 39.82, 39.94,
     40.02 m/s with ``duration`` 2, 4, 8, 16, 32 s (default 8 s).
     """
+    return _ramp(spec, speed_start, speed_step, tolerance, duration, settle, speed_min)[0]
+
+
+def _ramp(
+    spec: FreightWagonSpec,
+    speed_start: float | None = None,
+    speed_step: float = 2.5,
+    tolerance: float = 0.25,
+    duration: float = 8.0,
+    settle: float = 16.0,
+    speed_min: float = 5.0,
+) -> tuple[NonlinearCriticalSpeed, list[Attractor]]:
+    """``ramp_critical_speed`` and the end states of its persisting cycles, by speed."""
+    seeds: list[Attractor] = []
+    result = _ramp_down(spec, seeds, speed_start, speed_step, tolerance, duration, settle,
+                        speed_min)
+    return result, sorted(seeds, key=lambda seed: seed.speed)
+
+
+def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:
+    """Append the end of ``run`` to ``seeds`` if it is on a persisting cycle."""
+    if _cycle(run).persistent and not run.climbed:
+        seeds.append(Attractor(cast(np.ndarray, run.final_state),
+                               cast(np.ndarray, run.final_mode), run.speed))
+
+
+def _ramp_down(spec: FreightWagonSpec, seeds: list[Attractor], speed_start: float | None,
+               speed_step: float, tolerance: float, duration: float, settle: float,
+               speed_min: float) -> NonlinearCriticalSpeed:
+    """The ramp of ``ramp_critical_speed``, appending each persisting cycle to ``seeds``."""
     linear = linear_critical_speed(spec).critical_speed
     start = speed_start or (1.15 * linear if linear else None)
     if start is None:
@@ -138,6 +218,7 @@ def ramp_critical_speed(
     if not _cycle(first).persistent:
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
                                       branch=branch)
+    _add_seed(seeds, first)
     last = first
 
     def holds(run: SimulationResult) -> bool:
@@ -150,6 +231,7 @@ def ramp_critical_speed(
         run = simulate(spec, speed, duration, initial_state=last.final_state,
                        initial_mode=last.final_mode, window=0.5 * duration)
         branch.append(_point(run, holds(run)))
+        _add_seed(seeds, run)
         return run
 
     upper, lower = start, None

@@ -36,15 +36,20 @@ class NonlinearCriticalSpeed(BaseModel):
         description="Hopf point of the linearisation, m/s; null if linearly stable")
     branch: list[BranchPoint] = Field(
         default_factory=list,
-        description="Ramp: visited speeds in decreasing order (empty for the continuation)")
+        description="Ramp: visited speeds in decreasing order (empty for the continuation from "
+                    "the Hopf point; the ramp whose cycle started the continuation when it "
+                    "started from an attractor)")
     method: Literal["continuation", "ramp"] = Field(
         default="ramp", description=(
-            "continuation: the fold of the hunting-orbit branch followed from the Hopf point "
+            "continuation: the fold of the hunting-orbit branch followed from the Hopf point, "
+            "or from the ramp's lowest persisting cycle where that branch never restabilises "
             "(issue 16); ramp: speed ramp-down simulations from a flange-contact limit "
             "cycle, then bisection"))
     fold_speed: float | None = Field(
-        default=None, description="Continuation: the fold where the branch turns up into "
-                                  "stable orbits, m/s; null if none was passed")
+        default=None, description="Continuation: the fold bounding the stable orbits (where "
+                                  "the branch turns up into them from the Hopf point, or "
+                                  "out of them followed down from an attractor), m/s; "
+                                  "null if none was passed")
     bifurcation: BifurcationDiagram | None = Field(
         default=None, description="Continuation: the followed branch (orbits, folds, grazing "
                                   "contacts); also attached when the ramp stood in for it")

@@ -13,6 +13,10 @@ costs half a period of integration, and its 42 × 42 Jacobian ∂H/∂x₀ gives
 matrix of the full orbit, M = (∂H/∂x₀)², so the Floquet multipliers are the squares of the
 eigenvalues of ∂H/∂x₀; the trivial one (along ẋ) is 1 and is checked.
 
+Orbits that are not R-symmetric (the ramp's hunting at K_PX ≥ 1e7 N/m has 3 flange onsets
+in one half of the period and 4 in the other) are fixed points of the full-period map
+φ(T; x₀, V) instead (``symmetric=False``: twice the integration, M = ∂φ/∂x₀ directly).
+
 Derivatives: compiled finite differences of ``integrator.replay``, i.e. of one fixed
 discretisation (the logged steps, Jacobians and event sequence of the nominal run), not of
 adaptive runs (whose step-size control would put noise of order rtol into every difference)
@@ -102,21 +106,46 @@ class HalfPeriod:
     refresh_log: np.ndarray
     onsets: int
     """Flange onsets in the half period"""
+    symmetric: bool = True
+    """The run is the half period of an R-symmetric orbit (closed by R); False: the full
+    period of any orbit (closed by the identity)"""
+
+    def closing(self, x: np.ndarray) -> np.ndarray:
+        """R x for the half-period map, x for the full-period one."""
+        return reflect(x) if self.symmetric else x
+
+    @property
+    def start_mode_next(self) -> np.ndarray:
+        """The contact modes the orbit's next start has (R of the end modes, or the end
+        modes); equal to ``mode`` on a closed orbit."""
+        return reflect_mode(self.end_mode) if self.symmetric else self.end_mode.copy()
 
     @property
     def residual_state(self) -> np.ndarray:
-        """R x(T/2) − x₀ (SI)."""
-        result: np.ndarray = reflect(self.end) - self.start
+        """R x(T/2) − x₀ (symmetric) or x(T) − x₀ (SI)."""
+        result: np.ndarray = self.closing(self.end) - self.start
         return result
+
+    @property
+    def onsets_per_period(self) -> int:
+        """Flange onsets over the whole orbit."""
+        return 2 * self.onsets if self.symmetric else self.onsets
+
+
+def duration(period: float, symmetric: bool) -> float:
+    """Integration time of one map evaluation: T/2 for the half-period map, else T."""
+    return 0.5 * period if symmetric else period
 
 
 def half_period(x0: np.ndarray, mode: np.ndarray, p: np.ndarray, period: float, rtol: float,
-                atol: float, max_step: float) -> HalfPeriod:
-    """Integrate from (x₀, modes) for T/2 with step logging; raises ShootingError on failure."""
+                atol: float, max_step: float, symmetric: bool = True) -> HalfPeriod:
+    """Integrate from (x₀, modes) for T/2 (``symmetric``, else T) with step logging; raises
+    ShootingError on failure."""
     step_log = np.zeros((LOG_STEPS, 3))
     refresh_log = np.zeros((LOG_STEPS // integrator.JACOBIAN_REFRESH + MAX_EVENTS + 2,
                             S.N_STATES))
-    out = integrator.integrate_logged(x0, mode, p, 0.5 * period, np.zeros(0), rtol, atol,
+    out = integrator.integrate_logged(x0, mode, p, duration(period, symmetric), np.zeros(0),
+                                      rtol, atol,
                                       max_step, MAX_EVENTS, step_log, refresh_log)
     status, n_events, kinds = out[8], out[5], out[4]
     if status == integrator.CLIMBED:
@@ -125,25 +154,25 @@ def half_period(x0: np.ndarray, mode: np.ndarray, p: np.ndarray, period: float, 
         raise ShootingError(f"integration failed: {integrator.STATUS_MESSAGES[status]}")
     onsets = int(np.sum(kinds[:n_events] == model.ONSET))
     return HalfPeriod(x0.copy(), mode.copy(), out[6], out[7], step_log, int(out[12]),
-                      refresh_log, onsets)
+                      refresh_log, onsets, symmetric)
 
 
 def replayed(run: HalfPeriod, x0: np.ndarray, p: np.ndarray, period: float) -> HalfPeriod | None:
     """The half-period map from ``x0`` on the step grid of ``run`` (``integrator.replay``;
     smooth in x₀, T and V, so Newton converges on it without step-control noise), or None
     when the flange contacts differ from the logged ones."""
-    end, mode, status = integrator.replay(x0, run.mode, p, 0.5 * period, run.step_log,
-                                          run.n_steps, run.refresh_log)
+    end, mode, status = integrator.replay(x0, run.mode, p, duration(period, run.symmetric),
+                                          run.step_log, run.n_steps, run.refresh_log)
     if status != integrator.FINISHED:
         return None
     return HalfPeriod(x0.copy(), run.mode.copy(), end, mode, run.step_log, run.n_steps,
-                      run.refresh_log, run.onsets)
+                      run.refresh_log, run.onsets, run.symmetric)
 
 
 def _replayed_end(run: HalfPeriod, x0: np.ndarray, p: np.ndarray, period: float
                   ) -> tuple[np.ndarray, bool]:
-    end, mode, status = integrator.replay(x0, run.mode, p, 0.5 * period, run.step_log,
-                                          run.n_steps, run.refresh_log)
+    end, mode, status = integrator.replay(x0, run.mode, p, duration(period, run.symmetric),
+                                          run.step_log, run.n_steps, run.refresh_log)
     return end, status == integrator.FINISHED and np.array_equal(mode, run.end_mode)
 
 
@@ -171,7 +200,8 @@ def map_jacobian(run: HalfPeriod, p: np.ndarray, period: float, scale: np.ndarra
     for k in range(S.N_STATES):
         step = np.zeros(S.N_STATES)
         step[k] = DIFFERENCE_STEP * scale[k]
-        states[:, k] = reflect(_difference(run, p, period, base, run.start, step, p)) * scale[k]
+        states[:, k] = run.closing(_difference(run, p, period, base, run.start, step,
+                                               p)) * scale[k]
     faster = p.copy()
     delta_v = DIFFERENCE_STEP * speed_scale
     faster[P.SPEED] += delta_v
@@ -182,8 +212,9 @@ def map_jacobian(run: HalfPeriod, p: np.ndarray, period: float, scale: np.ndarra
         delta_v = -delta_v
         if not same:
             raise ShootingError("the flange contacts change within a speed difference step")
-    speed = reflect(end - base) / delta_v * speed_scale
-    rate = 0.5 * reflect(model.derivatives(run.end, p, run.end_mode))
+    speed = run.closing(end - base) / delta_v * speed_scale
+    rate = duration(1.0, run.symmetric) * run.closing(model.derivatives(run.end, p,
+                                                                        run.end_mode))
     return states / scale[:, None], rate / scale, speed / scale
 
 
@@ -192,11 +223,11 @@ CLUSTER = 0.05
 or the Hopf point a second multiplier approaches 1)."""
 
 
-def floquet_multipliers(states_jacobian: np.ndarray, flow: np.ndarray
+def floquet_multipliers(states_jacobian: np.ndarray, flow: np.ndarray, symmetric: bool = True
                         ) -> tuple[np.ndarray, float]:
     """Floquet multipliers of the full orbit from ∂H/∂x₀ (scaled) and the scaled flow
-    direction ẋ(0): (non-trivial multipliers μ = λ(∂H/∂x₀)² by decreasing modulus, the
-    trivial multiplier).
+    direction ẋ(0): (non-trivial multipliers μ = λ(∂H/∂x₀)² — or λ for the full-period map
+    (not ``symmetric``) — by decreasing modulus, the trivial multiplier).
 
     The trivial eigenvalue of ∂H/∂x₀ is 1 with eigenvector ẋ(0). It is measured by the
     Rayleigh quotient ẋ·(∂H/∂x₀ ẋ)/ẋ·ẋ, which is well conditioned; the eigenvalue whose
@@ -213,6 +244,7 @@ def floquet_multipliers(states_jacobian: np.ndarray, flow: np.ndarray
     near = np.flatnonzero(np.abs(others - values[trivial]) < CLUSTER)
     if near.size == 1:
         others[near[0]] = (others[near[0]] + values[trivial] - 1.0).real
-    squared = others ** 2
-    order = np.argsort(-np.abs(squared))
-    return squared[order], rayleigh ** 2
+    power = 2 if symmetric else 1
+    multipliers = others ** power
+    order = np.argsort(-np.abs(multipliers))
+    return multipliers[order], rayleigh ** power

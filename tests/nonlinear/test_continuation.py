@@ -11,6 +11,7 @@ import pytest
 
 from solver.nonlinear import (
     bifurcation_diagram,
+    continuation,
     critical_speed,
     integrator,
     model,
@@ -106,3 +107,39 @@ def test_fold_is_insensitive_to_round_off_perturbations(wagon, preset_fold):
                  "primary.longitudinal_stiffness": 3.6e6}[field]
         perturbed = critical_speed(wagon.with_overrides({field: value * (1.0 + 1e-12)}))
         assert perturbed.fold_speed == pytest.approx(preset_fold.fold_speed, abs=0.05)
+
+
+def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(wagon):
+    """The full-period map (used from the ramp's attractors, which need not be R-symmetric)
+    on the first R-symmetric orbit of the branch: the orbit closes after T, and its Floquet
+    multipliers are those of the half-period map, M = (∂H/∂x₀)²."""
+    family = continuation._Continuation(wagon, 1e-6, 1e-4)
+    follower = continuation._Follower(family, continuation._Tracer(family, False), True, 1e-3)
+    state, half_jacobian, _ = follower.advance(0.05)
+    x0, period, _, p = family.split(state.u)
+    full = shooting.half_period(x0, state.run.mode, p, period, family.rtol, family.atol,
+                                family.max_step(period), symmetric=False)
+    assert np.max(np.abs(full.residual_state / family.scale)) <= 2e-4
+    full_jacobian = shooting.map_jacobian(full, p, period, family.scale, 1.0)[0]
+    flow = model.derivatives(x0, p, full.mode) / family.scale
+    half_multipliers, _ = shooting.floquet_multipliers(half_jacobian, flow)
+    full_multipliers, trivial = shooting.floquet_multipliers(full_jacobian, flow, False)
+    assert abs(trivial - 1.0) < 1e-3
+    np.testing.assert_allclose(np.abs(full_multipliers[:6]), np.abs(half_multipliers[:6]),
+                               atol=1e-3)
+
+
+@pytest.mark.slow
+def test_stiff_kpx_critical_speed_is_the_fold_of_the_ramps_cycle(wagon):
+    """K_PX 1e7 N/m: the R-symmetric branch from the Hopf point (72.9 m/s) never
+    restabilises; the ramp's lowest persisting cycle (7 flange onsets per period, so not
+    R-symmetric) is converged by full-period shooting and followed down to its fold,
+    within 0.5 m/s of the ramp (docs/validation.md)."""
+    result = critical_speed(wagon.with_overrides({"primary.longitudinal_stiffness": 1e7}))
+    diagram = result.bifurcation
+    assert result.method == "continuation" and diagram.origin == "attractor"
+    assert diagram.points[0].stable and diagram.points[-1].stable is False
+    assert result.critical_speed == pytest.approx(result.fold_speed)
+    ramp = min(point.speed for point in result.branch if point.persistent)
+    assert abs(result.fold_speed - ramp) < 0.5
+    assert all(point.residual <= 1e-4 for point in diagram.points)
