@@ -93,3 +93,24 @@ def test_bifurcation_diagram_renders(units):
         for v, a, f, p, n in [(55.2, 0.009, 1.9, True, 12), (45.2, 0.008, 1.7, True, 11),
                               (40.2, 0.007, 1.6, True, 10), (39.5, 0.001, None, False, 0)]])
     assert render(NONLINEAR_PLOTS["bifurcation"](result, units), "png").startswith(b"\x89PNG")
+
+
+def test_bifurcation_diagram_from_an_attractor_renders():
+    """Rendering only: a branch followed down from a ramp's cycle until it loses stability
+    at a grazing (no fold), like K_PX 3e7 N/m (hand-built; the solver's run takes minutes)."""
+    from app.plots.bifurcation import bifurcation_figure
+    from solver.nonlinear import BifurcationDiagram
+
+    def orbit(speed, stable, onsets):
+        return {"speed": speed, "period": 0.49, "amplitude": 0.00816, "amplitudes": {},
+                "stable": stable, "largest_multiplier": 0.98 if stable else 1.005,
+                "multipliers": None, "trivial_multiplier_error": 1e-6, "residual": 1e-7,
+                "flange_onsets": onsets, "arclength": 41.2 - speed}
+
+    diagram = BifurcationDiagram(
+        hopf_speed=83.6, hopf_frequency=4.5, folds=[], grazing=[40.82], critical_speed=40.83,
+        fold_speed=None, stopped="critical speed found", origin="attractor", full_jacobians=9,
+        points=[orbit(41.16, True, 8), orbit(40.83, True, 8), orbit(40.81, False, 6)])
+    figure = bifurcation_figure(diagram)
+    assert "ramp's cycle at 41.16" in figure.axes[0].get_title()
+    assert render(figure, "png").startswith(b"\x89PNG")
