@@ -101,9 +101,9 @@ def critical_speed(
     When the continuation from the Hopf point ends without reaching a stable orbit
     (``bifurcation.stopped`` says why: e.g. at K_PX ≥ 1e7 N/m the symmetric branch zig-zags
     through flange grazings without restabilising, docs/validation.md), the ramp runs and
-    the branch of its lowest persisting cycle is followed down to its fold
-    (``_fold_from_attractors``; ``bifurcation.origin == "attractor"``, the ramp's branch
-    attached). If no attractor's orbit converges, the result is the ramp's, with
+    the branch of its lowest persisting cycle is followed down until it loses stability, at
+    its fold or at a grazing contact (``_fold_from_attractors``; ``bifurcation.origin ==
+    "attractor"``, the ramp's branch attached). If no attractor's orbit converges, the result is the ramp's, with
     ``method="ramp"`` and the partial diagram from the Hopf point attached: an unstable
     branch alone does not bound the critical speed."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
@@ -117,19 +117,26 @@ def critical_speed(
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=None,
                                       method="continuation")
     if not diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
-        ramp, seeds = _ramp(spec, **ramp_options)  # type: ignore[arg-type]
-        from_attractor = _fold_from_attractors(spec, seeds)
-        if from_attractor is None:
-            return ramp.model_copy(update={"fold_speed": diagram.fold_speed,
-                                           "bifurcation": diagram})
-        diagram = from_attractor
-        return NonlinearCriticalSpeed(
-            critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
-            linear_critical_speed=diagram.hopf_speed, branch=ramp.branch,
-            method="continuation", fold_speed=diagram.fold_speed, bifurcation=diagram)
+        return _from_ramp(spec, diagram, ramp_options)
     return NonlinearCriticalSpeed(
         critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
         method="continuation", fold_speed=diagram.fold_speed, bifurcation=diagram)
+
+
+def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
+               ramp_options: dict[str, float | None]) -> NonlinearCriticalSpeed:
+    """The ramp, then the continuation from its cycles (``_fold_from_attractors``); the
+    ramp's own result (with the branch from the Hopf point) if that finds no end."""
+    seeds: list[Attractor] = []
+    ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
+    diagram = _fold_from_attractors(spec, sorted(seeds, key=lambda seed: seed.speed))
+    if diagram is None:
+        return ramp.model_copy(update={"fold_speed": hopf_branch.fold_speed,
+                                       "bifurcation": hopf_branch})
+    return NonlinearCriticalSpeed(
+        critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
+        linear_critical_speed=diagram.hopf_speed, branch=ramp.branch, method="continuation",
+        fold_speed=diagram.fold_speed, bifurcation=diagram)
 
 
 SEED_SETTLE = 32.0
@@ -162,6 +169,13 @@ def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
     return None
 
 
+def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:
+    """Append the end of ``run`` to ``seeds`` if it is on a persisting cycle."""
+    if _cycle(run).persistent and not run.climbed:
+        seeds.append(Attractor(cast(np.ndarray, run.final_state),
+                               cast(np.ndarray, run.final_mode), run.speed))
+
+
 def ramp_critical_speed(
     spec: FreightWagonSpec,
     speed_start: float | None = None,
@@ -170,6 +184,7 @@ def ramp_critical_speed(
     duration: float = 8.0,
     settle: float = 16.0,
     speed_min: float = 5.0,
+    seeds: list[Attractor] | None = None,
 ) -> NonlinearCriticalSpeed:
     """Nonlinear critical speed (m/s) and the stable branch of the bifurcation diagram by the
     speed ramp-down.
@@ -177,38 +192,10 @@ def ramp_critical_speed(
     ``speed_start`` defaults to 1.15 × the linear critical speed; at most ``settle`` s are run
     there (``settle_on_limit_cycle``) before the ramp-down. Next to the fold a cycle decays
     slowly, so short runs place the fold too low: for the preset 39.35, 39.51, 39.82, 39.94,
-    40.02 m/s with ``duration`` 2, 4, 8, 16, 32 s (default 8 s).
+    40.02 m/s with ``duration`` 2, 4, 8, 16, 32 s (default 8 s). Given ``seeds``, the end
+    state of every persisting cycle is appended to it (starts for the continuation).
     """
-    return _ramp(spec, speed_start, speed_step, tolerance, duration, settle, speed_min)[0]
-
-
-def _ramp(
-    spec: FreightWagonSpec,
-    speed_start: float | None = None,
-    speed_step: float = 2.5,
-    tolerance: float = 0.25,
-    duration: float = 8.0,
-    settle: float = 16.0,
-    speed_min: float = 5.0,
-) -> tuple[NonlinearCriticalSpeed, list[Attractor]]:
-    """``ramp_critical_speed`` and the end states of its persisting cycles, by speed."""
-    seeds: list[Attractor] = []
-    result = _ramp_down(spec, seeds, speed_start, speed_step, tolerance, duration, settle,
-                        speed_min)
-    return result, sorted(seeds, key=lambda seed: seed.speed)
-
-
-def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:
-    """Append the end of ``run`` to ``seeds`` if it is on a persisting cycle."""
-    if _cycle(run).persistent and not run.climbed:
-        seeds.append(Attractor(cast(np.ndarray, run.final_state),
-                               cast(np.ndarray, run.final_mode), run.speed))
-
-
-def _ramp_down(spec: FreightWagonSpec, seeds: list[Attractor], speed_start: float | None,
-               speed_step: float, tolerance: float, duration: float, settle: float,
-               speed_min: float) -> NonlinearCriticalSpeed:
-    """The ramp of ``ramp_critical_speed``, appending each persisting cycle to ``seeds``."""
+    seeds = [] if seeds is None else seeds
     linear = linear_critical_speed(spec).critical_speed
     start = speed_start or (1.15 * linear if linear else None)
     if start is None:
