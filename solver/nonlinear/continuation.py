@@ -462,14 +462,18 @@ class _Tracer:
     def critical_speed_known(self) -> bool:
         """True once the branch has turned up at a fold into stable orbits, or (no fold yet)
         risen stable ``SUPERCRITICAL_MARGIN`` above a supercritical Hopf point; from an
-        attractor, once an orbit is unstable (at a fold, or where a flange grazing or another
-        bifurcation ends the stable stretch without one)."""
+        attractor, once an orbit is unstable after stable ones (at a fold, or where a flange
+        grazing or another bifurcation ends the stable stretch without one)."""
         if self.lower_folds:
             return True
         if self.from_attractor:
-            return self.points[-1].stable is False
+            return self.points[-1].stable is False and self.stable_seen()
         return (not self.folds and bool(self.points[0].stable)
                 and self.points[-1].speed >= self.family.hopf_speed + SUPERCRITICAL_MARGIN)
+
+    def stable_seen(self) -> bool:
+        """Some orbit of the branch so far is stable."""
+        return any(point.stable for point in self.points)
 
 
 class _Follower:
@@ -709,7 +713,8 @@ def bifurcation_diagram(
         if states is None and (not tracer.points or turned_up):
             states = follower.stability_at(state)
         point = tracer.measure(state, states)
-        if (tracer.from_attractor and point.stable is False and step > 2.0 * min_step
+        if (tracer.from_attractor and point.stable is False and tracer.stable_seen()
+                and step > 2.0 * min_step
                 and abs(point.speed - tracer.points[-1].speed) > STABILITY_RESOLUTION):
             step *= 0.5  # bisect the end of the attractor's stable stretch
             continue

@@ -102,10 +102,11 @@ def critical_speed(
     (``bifurcation.stopped`` says why: e.g. at K_PX ≥ 1e7 N/m the symmetric branch zig-zags
     through flange grazings without restabilising, docs/validation.md), the ramp runs and
     the branch of its lowest persisting cycle is followed down until it loses stability, at
-    its fold or at a grazing contact (``_fold_from_attractors``; ``bifurcation.origin ==
-    "attractor"``, the ramp's branch attached). If no attractor's orbit converges, the result is the ramp's, with
-    ``method="ramp"`` and the partial diagram from the Hopf point attached: an unstable
-    branch alone does not bound the critical speed."""
+    its fold or at a grazing contact, then the next attractor below, and so on
+    (``_fold_from_attractors``; ``bifurcation`` is the lowest stretch, ``origin ==
+    "attractor"``, the ramp's branch attached). If no attractor's orbit converges stable,
+    the result is the ramp's, with ``method="ramp"`` and the partial diagram from the Hopf
+    point attached: an unstable branch alone does not bound the critical speed."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
     if method == "ramp":
         return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
@@ -146,27 +147,60 @@ SEED_TRIES = 3
 """The ramp's lowest persisting cycles tried as starts of the continuation."""
 
 
+HOP = 0.1
+"""m/s below the end of a stable stretch where a run looks for the next attractor."""
+MAX_HOPS = 5
+"""Stable stretches followed, one below the other."""
+
+
+def _stable_branch(spec: FreightWagonSpec, seed: Attractor
+                   ) -> tuple[BifurcationDiagram, SimulationResult] | None:
+    """The branch of the periodic orbit next to the cycle that a ``SEED_SETTLE``-s run from
+    ``seed`` (at its speed) hunts on, followed down until a stretch of stable orbits ends;
+    with that run. The orbit Newton finds may be unstable (at K_PX 1e7, 52.47 m/s, after a
+    round-off change of the spec: the run hunts on another attractor next to it); its
+    branch is then followed down until it turns stable and ends. None if the run decays or
+    climbs, Newton fails or no stable orbit is met."""
+    settled = simulate(spec, seed.speed, SEED_SETTLE, initial_state=seed.state,
+                       initial_mode=seed.mode)
+    if settled.climbed or not _cycle(settled).persistent:
+        return None  # no cycle here (a ramp run of 8 s can be a slow decay)
+    start = Attractor(cast(np.ndarray, settled.final_state),
+                      cast(np.ndarray, settled.final_mode), seed.speed)
+    try:
+        diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, start=start)
+    except (ShootingError, ValueError):
+        return None
+    if not diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
+        return None
+    return diagram, settled
+
+
 def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
                           ) -> BifurcationDiagram | None:
-    """The branch of the ramp's lowest persisting cycle followed down by continuation
+    """The lowest stretch of stable hunting orbits reached from the ramp's cycles.
+
+    The branch of the ramp's lowest persisting cycle (or of the next higher ones, if its run
+    decays or its orbit does not converge) is followed down by continuation
     (full-period shooting: at K_PX 1e7 N/m that cycle is not R-symmetric; Floquet
     multipliers at every orbit) until it loses stability — at its fold, or at a grazing
-    contact — or the next higher cycle's if its orbit does not converge or the 32 s run
-    shows the ramp's cycle decaying; None if none reaches an unstable orbit."""
-    for seed in seeds[:SEED_TRIES]:
-        settled = simulate(spec, seed.speed, SEED_SETTLE, initial_state=seed.state,
-                           initial_mode=seed.mode)
-        if settled.climbed or not _cycle(settled).persistent:
-            continue  # the ramp's run was a slow decay, not a cycle
-        start = Attractor(cast(np.ndarray, settled.final_state),
-                          cast(np.ndarray, settled.final_mode), seed.speed)
-        try:
-            diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, start=start)
-        except (ShootingError, ValueError):
-            continue
-        if diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
-            return diagram
-    return None
+    contact. A run from that cycle ``HOP`` m/s below the end then looks for the next
+    attractor, whose stretch is followed in turn (the stable orbits at K_PX 1e7 form a
+    staircase of short stretches, and which ones the ramp visits depends on round-off);
+    None if no seed gives a stable stretch."""
+    branches = (_stable_branch(spec, seed) for seed in seeds[:SEED_TRIES])
+    found = next((branch for branch in branches if branch is not None), None)
+    if found is None:
+        return None
+    diagram, settled = found
+    for _ in range(MAX_HOPS):
+        below = Attractor(cast(np.ndarray, settled.final_state),
+                          cast(np.ndarray, settled.final_mode), diagram.critical_speed - HOP)
+        lower = _stable_branch(spec, below)
+        if lower is None or lower[0].critical_speed >= diagram.critical_speed:
+            break
+        diagram, settled = lower
+    return diagram
 
 
 def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:

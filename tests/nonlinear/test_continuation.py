@@ -119,14 +119,14 @@ def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(w
     x0, period, _, p = family.split(state.u)
     full = shooting.half_period(x0, state.run.mode, p, period, family.rtol, family.atol,
                                 family.max_step(period), symmetric=False)
-    assert np.max(np.abs(full.residual_state / family.scale)) <= 2e-4
+    assert np.max(np.abs(full.residual_state / family.scale)) <= 1e-6  # 3e-9
     full_jacobian = shooting.map_jacobian(full, p, period, family.scale, 1.0)[0]
     flow = model.derivatives(x0, p, full.mode) / family.scale
     half_multipliers, _ = shooting.floquet_multipliers(half_jacobian, flow)
     full_multipliers, trivial = shooting.floquet_multipliers(full_jacobian, flow, False)
     assert abs(trivial - 1.0) < 1e-3
     np.testing.assert_allclose(np.abs(full_multipliers[:6]), np.abs(half_multipliers[:6]),
-                               atol=1e-3)
+                               atol=1e-5)  # 1.7e-6
 
 
 @pytest.mark.slow
