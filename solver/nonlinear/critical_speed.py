@@ -154,26 +154,31 @@ MAX_HOPS = 5
 
 
 def _stable_branch(spec: FreightWagonSpec, seed: Attractor
-                   ) -> tuple[BifurcationDiagram, SimulationResult] | None:
+                   ) -> tuple[BifurcationDiagram | None, SimulationResult]:
     """The branch of the periodic orbit next to the cycle that a ``SEED_SETTLE``-s run from
     ``seed`` (at its speed) hunts on, followed down until a stretch of stable orbits ends;
     with that run. The orbit Newton finds may be unstable (at K_PX 1e7, 52.47 m/s, after a
     round-off change of the spec: the run hunts on another attractor next to it); its
-    branch is then followed down until it turns stable and ends. None if the run decays or
-    climbs, Newton fails or no stable orbit is met."""
+    branch is then followed down until it turns stable and ends. The diagram is None if the
+    run decays or climbs, Newton fails or no stable orbit is met."""
     settled = simulate(spec, seed.speed, SEED_SETTLE, initial_state=seed.state,
                        initial_mode=seed.mode)
-    if settled.climbed or not _cycle(settled).persistent:
-        return None  # no cycle here (a ramp run of 8 s can be a slow decay)
+    if not _hunts(settled):
+        return None, settled  # no cycle here (a ramp run of 8 s can be a slow decay)
     start = Attractor(cast(np.ndarray, settled.final_state),
                       cast(np.ndarray, settled.final_mode), seed.speed)
     try:
         diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, start=start)
     except (ShootingError, ValueError):
-        return None
+        return None, settled
     if not diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
-        return None
+        return None, settled
     return diagram, settled
+
+
+def _hunts(run: SimulationResult) -> bool:
+    """The run ends on a persisting cycle (without a flange climb)."""
+    return _cycle(run).persistent and not run.climbed
 
 
 def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
@@ -187,25 +192,29 @@ def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
     contact. A run from that cycle ``HOP`` m/s below the end then looks for the next
     attractor, whose stretch is followed in turn (the stable orbits at K_PX 1e7 form a
     staircase of short stretches, and which ones the ramp visits depends on round-off);
-    None if no seed gives a stable stretch."""
+    None if no seed gives a stable stretch, or if the wagon still hunts below the last one
+    without a stable periodic orbit to follow (K_PX 3e7 N/m: a modulated, quasi-periodic
+    flange cycle below 40.83 m/s), where the stable orbits do not bound the critical speed."""
     branches = (_stable_branch(spec, seed) for seed in seeds[:SEED_TRIES])
-    found = next((branch for branch in branches if branch is not None), None)
+    found = next((branch for branch in branches if branch[0] is not None), None)
     if found is None:
         return None
-    diagram, settled = found
+    diagram, settled = cast(BifurcationDiagram, found[0]), found[1]
     for _ in range(MAX_HOPS):
         below = Attractor(cast(np.ndarray, settled.final_state),
                           cast(np.ndarray, settled.final_mode), diagram.critical_speed - HOP)
-        lower = _stable_branch(spec, below)
-        if lower is None or lower[0].critical_speed >= diagram.critical_speed:
+        lower, run = _stable_branch(spec, below)
+        if lower is None:
+            return None if _hunts(run) else diagram
+        if lower.critical_speed >= diagram.critical_speed:
             break
-        diagram, settled = lower
+        diagram, settled = lower, run
     return diagram
 
 
 def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:
     """Append the end of ``run`` to ``seeds`` if it is on a persisting cycle."""
-    if _cycle(run).persistent and not run.climbed:
+    if _hunts(run):
         seeds.append(Attractor(cast(np.ndarray, run.final_state),
                                cast(np.ndarray, run.final_mode), run.speed))
 

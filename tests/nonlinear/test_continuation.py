@@ -129,17 +129,34 @@ def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(w
                                atol=1e-5)  # 1.7e-6
 
 
+STIFF_KPX = {"primary.longitudinal_stiffness": 1e7}
+
+
+@pytest.fixture(scope="module")
+def stiff_kpx(wagon):
+    return critical_speed(wagon.with_overrides(STIFF_KPX))
+
+
 @pytest.mark.slow
-def test_stiff_kpx_critical_speed_is_the_fold_of_the_ramps_cycle(wagon):
+def test_stiff_kpx_critical_speed_ends_the_lowest_stable_cycles(stiff_kpx):
     """K_PX 1e7 N/m: the R-symmetric branch from the Hopf point (72.9 m/s) never
-    restabilises; the ramp's lowest persisting cycle (7 flange onsets per period, so not
-    R-symmetric) is converged by full-period shooting and followed down to its fold,
-    within 0.5 m/s of the ramp (docs/validation.md)."""
-    result = critical_speed(wagon.with_overrides({"primary.longitudinal_stiffness": 1e7}))
-    diagram = result.bifurcation
-    assert result.method == "continuation" and diagram.origin == "attractor"
-    assert diagram.points[0].stable and diagram.points[-1].stable is False
-    assert result.critical_speed == pytest.approx(result.fold_speed)
-    ramp = min(point.speed for point in result.branch if point.persistent)
-    assert abs(result.fold_speed - ramp) < 0.5
+    restabilises; from the ramp's cycles (not R-symmetric: full-period shooting) the stable
+    orbits are followed down, stretch after stretch, to the fold that ends the lowest
+    (50.38 m/s), not above the 8 s ramp's figure (docs/validation.md)."""
+    diagram = stiff_kpx.bifurcation
+    assert stiff_kpx.method == "continuation" and diagram.origin == "attractor"
+    assert diagram.points[-1].stable is False and any(p.stable for p in diagram.points)
+    assert stiff_kpx.critical_speed == pytest.approx(stiff_kpx.fold_speed)
+    ramp = min(point.speed for point in stiff_kpx.branch if point.persistent)
+    assert stiff_kpx.critical_speed < ramp + 0.5
     assert all(point.residual <= 1e-4 for point in diagram.points)
+
+
+@pytest.mark.slow
+def test_stiff_kpx_critical_speed_is_insensitive_to_round_off(wagon, stiff_kpx):
+    """A 1e-12 relative change of K_PX sends the ramp to other attractors (its lowest
+    persisting cycle 52.47 instead of 51.53 m/s; the issue's 49.2 against 52.5), but the
+    continuation ends on the same lowest stable stretch."""
+    perturbed = critical_speed(wagon.with_overrides(
+        {"primary.longitudinal_stiffness": 1e7 * (1.0 + 1e-12)}))
+    assert perturbed.critical_speed == pytest.approx(stiff_kpx.critical_speed, abs=0.05)
