@@ -7,8 +7,10 @@ fold (saddle-node) where the branch turns up into stable orbits — or the Hopf 
 is lower. Deterministic: no run length or persistence threshold enters. Where that branch
 never restabilises (K_PY 1e6 N/m: it stops at a flange grazing; K_PX ≥ 1e7 N/m: it zig-zags
 unstable through grazings), the ramp runs and its lowest persisting cycle (then the next
-higher ones) is followed down to its fold by continuation from that attractor; only if that
-fails too is the ramp's own figure the result (``method="ramp"``).
+higher ones) is followed down to the end of its stable orbits by continuation from that
+attractor, then the next attractor below; if that finds none, or the wagon still hunts below
+the last stable periodic orbits (K_PX 1e7, 3e7), the ramp's own figure is the result
+(``method="ramp"``, the lowest stretch attached).
 
 ``method="ramp"`` (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
@@ -105,8 +107,10 @@ def critical_speed(
     its fold or at a grazing contact, then the next attractor below, and so on
     (``_fold_from_attractors``; ``bifurcation`` is the lowest stretch, ``origin ==
     "attractor"``, the ramp's branch attached). If no attractor's orbit converges stable,
-    the result is the ramp's, with ``method="ramp"`` and the partial diagram from the Hopf
-    point attached: an unstable branch alone does not bound the critical speed."""
+    or a run below the lowest stretch still hunts, the result is the ramp's, with
+    ``method="ramp"`` and the lowest stretch (else the partial diagram from the Hopf point)
+    attached: neither an unstable branch nor stable orbits with hunting below them bound
+    the critical speed."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
     if method == "ramp":
         return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
@@ -126,14 +130,16 @@ def critical_speed(
 
 def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
                ramp_options: dict[str, float | None]) -> NonlinearCriticalSpeed:
-    """The ramp, then the continuation from its cycles (``_fold_from_attractors``); the
-    ramp's own result (with the branch from the Hopf point) if that finds no end."""
+    """The ramp, then the continuation from its cycles (``_fold_from_attractors``). The
+    ramp's own result if that finds no stable stretch (with the branch from the Hopf point)
+    or if the wagon hunts below the lowest one without a stable periodic orbit (with that
+    stretch: its end is then not the critical speed, but it is deterministic)."""
     seeds: list[Attractor] = []
     ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
-    diagram = _fold_from_attractors(spec, sorted(seeds, key=lambda seed: seed.speed))
-    if diagram is None:
-        return ramp.model_copy(update={"fold_speed": hopf_branch.fold_speed,
-                                       "bifurcation": hopf_branch})
+    diagram, bounded = _fold_from_attractors(spec, sorted(seeds, key=lambda seed: seed.speed))
+    if diagram is None or not bounded:
+        shown = hopf_branch if diagram is None else diagram
+        return ramp.model_copy(update={"fold_speed": shown.fold_speed, "bifurcation": shown})
     return NonlinearCriticalSpeed(
         critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
         linear_critical_speed=diagram.hopf_speed, branch=ramp.branch, method="continuation",
@@ -182,7 +188,7 @@ def _hunts(run: SimulationResult) -> bool:
 
 
 def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
-                          ) -> BifurcationDiagram | None:
+                          ) -> tuple[BifurcationDiagram | None, bool]:
     """The lowest stretch of stable hunting orbits reached from the ramp's cycles.
 
     The branch of the ramp's lowest persisting cycle (or of the next higher ones, if its run
@@ -191,25 +197,26 @@ def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
     multipliers at every orbit) until it loses stability — at its fold, or at a grazing
     contact. A run from that cycle ``HOP`` m/s below the end then looks for the next
     attractor, whose stretch is followed in turn (the stable orbits at K_PX 1e7 form a
-    staircase of short stretches, and which ones the ramp visits depends on round-off);
-    None if no seed gives a stable stretch, or if the wagon still hunts below the last one
-    without a stable periodic orbit to follow (K_PX 3e7 N/m: a modulated, quasi-periodic
-    flange cycle below 40.83 m/s), where the stable orbits do not bound the critical speed."""
+    staircase of short stretches, and which ones the ramp visits depends on round-off).
+    Returns (the lowest stretch, or None if no seed gives one; whether it bounds the
+    critical speed: False if the wagon still hunts below it without a stable periodic orbit
+    to follow — K_PX 1e7 below 50.38 m/s; K_PX 3e7 below 40.83 m/s, where it is a
+    modulated, quasi-periodic flange cycle — or if none was seen to decay)."""
     branches = (_stable_branch(spec, seed) for seed in seeds[:SEED_TRIES])
     found = next((branch for branch in branches if branch[0] is not None), None)
     if found is None:
-        return None
+        return None, False
     diagram, settled = cast(BifurcationDiagram, found[0]), found[1]
     for _ in range(MAX_HOPS):
         below = Attractor(cast(np.ndarray, settled.final_state),
                           cast(np.ndarray, settled.final_mode), diagram.critical_speed - HOP)
         lower, run = _stable_branch(spec, below)
         if lower is None:
-            return None if _hunts(run) else diagram
+            return diagram, not _hunts(run)
         if lower.critical_speed >= diagram.critical_speed:
             break
         diagram, settled = lower, run
-    return diagram
+    return diagram, False  # no run below the last stretch was seen to decay
 
 
 def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:

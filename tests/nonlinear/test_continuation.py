@@ -138,25 +138,26 @@ def stiff_kpx(wagon):
 
 
 @pytest.mark.slow
-def test_stiff_kpx_critical_speed_ends_the_lowest_stable_cycles(stiff_kpx):
+def test_stiff_kpx_stable_orbits_reach_below_the_ramp(stiff_kpx):
     """K_PX 1e7 N/m: the R-symmetric branch from the Hopf point (72.9 m/s) never
     restabilises; from the ramp's cycles (not R-symmetric: full-period shooting) the stable
     orbits are followed down, stretch after stretch, to the fold that ends the lowest
-    (50.38 m/s), not above the 8 s ramp's figure (docs/validation.md)."""
+    (50.38 m/s), below the ramp's figure. Below it a run still hunts without a stable
+    periodic orbit, so the result stays the ramp's, with that stretch attached
+    (docs/validation.md)."""
     diagram = stiff_kpx.bifurcation
-    assert stiff_kpx.method == "continuation" and diagram.origin == "attractor"
+    assert stiff_kpx.method == "ramp" and diagram.origin == "attractor"
     assert diagram.points[-1].stable is False and any(p.stable for p in diagram.points)
-    assert stiff_kpx.critical_speed == pytest.approx(stiff_kpx.fold_speed)
-    ramp = min(point.speed for point in stiff_kpx.branch if point.persistent)
-    assert stiff_kpx.critical_speed < ramp + 0.5
+    assert stiff_kpx.fold_speed == pytest.approx(diagram.critical_speed)
+    assert stiff_kpx.fold_speed < stiff_kpx.critical_speed - 0.5
     assert all(point.residual <= 1e-4 for point in diagram.points)
 
 
 @pytest.mark.slow
-def test_stiff_kpx_critical_speed_is_insensitive_to_round_off(wagon, stiff_kpx):
+def test_stiff_kpx_stable_orbits_are_insensitive_to_round_off(wagon, stiff_kpx):
     """A 1e-12 relative change of K_PX sends the ramp to other attractors (its lowest
     persisting cycle 52.47 instead of 51.53 m/s; the issue's 49.2 against 52.5), but the
     continuation ends on the same lowest stable stretch."""
     perturbed = critical_speed(wagon.with_overrides(
         {"primary.longitudinal_stiffness": 1e7 * (1.0 + 1e-12)}))
-    assert perturbed.critical_speed == pytest.approx(stiff_kpx.critical_speed, abs=0.05)
+    assert perturbed.fold_speed == pytest.approx(stiff_kpx.fold_speed, abs=0.05)
