@@ -1,8 +1,20 @@
 """Specs of the ch. 7 families built from a MIT generic-truck vehicle, for the reductions of
-issue 12 check 5 (shared by the tests and docs/validation.md's table)."""
+issue 12 check 5, and the wagon/freight25 pair of check 7 with the wagon's linearised
+wheel/rail blocks (shared by the tests and docs/validation.md's tables)."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+import numpy as np
+
+from solver import presets
+from solver.mechanics.assembly import WheelsetForceBlocks
+from solver.mechanics.system import LinearSystem
+from solver.nonlinear import parameters, states
+from solver.nonlinear.linearization import JACOBIAN_STEP
+from solver.nonlinear.model import contact_jacobian
+from solver.nonlinear.simulation import centred_state
 from solver.spec import VehicleSpec
 from solver.spec.freight import FreightWagonSpec
 from solver.spec.locomotive import LocomotiveSpec
@@ -136,3 +148,57 @@ def freight_car_from_wagon(wagon: FreightWagonSpec, contact_angle: float,
                        "nominal_normal_load": wr.nominal_normal_load,
                        "tread": wr.creep.model_dump()},
     })
+
+
+def matching_pair(conicity: float, overrides: dict | None = None
+                  ) -> tuple[FreightWagonSpec, ThreePieceFreightCarSpec]:
+    """The wagon and freight25 of check 7 at conicity λ: ``indian-freight-empty`` with
+    K_PY = RIGID/100 (its frame yaws with the wheelset chord) and rigid rails (1e11 N/m),
+    and the car of :func:`freight_car_from_wagon` (δ0 = σ = λ, a cone on knife-edge rails).
+    The wagon's axle load, an input (Table 1: 74.5 kN), is set to the car's vehicle
+    weight / 4, which freight25 derives from the masses, and its nominal normal load to
+    half of it, so that the creep coefficients stay the given ones at the static wheel
+    load as freight25 uses them. ``overrides`` (wagon fields) apply to both."""
+    wagon = presets.load("indian-freight-empty").with_overrides({
+        "primary.lateral_stiffness": RIGID / 100, "rail.lateral_stiffness": 1e11,
+        "wheel_rail.conicity": conicity, **(overrides or {})})
+    car = freight_car_from_wagon(wagon, contact_angle=conicity, roll_coefficient=conicity)
+    load = car.axle_load
+    return wagon.with_overrides({"wheelset.axle_load": load,
+                                 "wheel_rail.nominal_normal_load": load / 2}), car
+
+
+def wagon_wheelset_blocks(wagon: FreightWagonSpec,
+                          speeds: tuple[float, float] = (20.0, 40.0)) -> WheelsetForceBlocks:
+    """The wagon's linearised wheel/rail forces on its leading wheelset, in the form of the
+    App. C blocks (left-hand side, over y, ψ): ∂(F_Y, M_Z)/∂(y, ψ, ẏ, ψ̇) of the compiled
+    contact at the centred state (rails held), the damping split into C_creep/V + V·C_gyro
+    from two speeds."""
+    stiffness, rates = [], []
+    for speed in speeds:
+        p = parameters.pack(wagon, speed)
+        mode = np.zeros(states.N_RAILS, dtype=np.int64)
+        block = contact_jacobian(centred_state(p), p, mode, 0, JACOBIAN_STEP)
+        inertia = np.array([[p[parameters.MASS_WHEELSET]],
+                            [p[parameters.YAW_INERTIA_WHEELSET]]])
+        stiffness.append(-inertia * block[:2, :2])
+        rates.append(-inertia * block[:2, 2:4] * speed)
+    (v1, v2), (r1, r2) = speeds, rates
+    gyro = (r2 - r1) / (v2 * v2 - v1 * v1)
+    return WheelsetForceBlocks(r1 - v1 * v1 * gyro, gyro, stiffness[0])
+
+
+def with_wheelset_blocks(system: LinearSystem, old: WheelsetForceBlocks,
+                         new: WheelsetForceBlocks) -> LinearSystem:
+    """``system`` with the wheel/rail blocks ``old`` of every wheelset replaced by ``new``."""
+    damping_creep, damping_gyro = system.damping_creep.copy(), system.damping_gyro.copy()
+    stiffness = system.stiffness.copy()
+    for name in system.dofs:
+        if name.startswith("wheelset") and name.endswith(".lateral"):
+            i = [system.dofs.index(name), system.dofs.index(name.replace("lateral", "yaw"))]
+            rows = np.ix_(i, i)
+            damping_creep[rows] += new.damping_creep - old.damping_creep
+            damping_gyro[rows] += new.damping_gyro - old.damping_gyro
+            stiffness[rows] += new.stiffness - old.stiffness
+    return replace(system, damping_creep=damping_creep, damping_gyro=damping_gyro,
+                   stiffness=stiffness)

@@ -1,24 +1,30 @@
-"""Garg & Dukkipati ch. 7 families (issue 12): freight25, loco17, loco21, checks 1-6.
-
-Check 7 (the wagon linearisation against freight25) is discussed in docs/validation.md.
-"""
+"""Garg & Dukkipati ch. 7 families (issue 12): freight25, loco17, loco21, checks 1-7
+(check 7: the wagon linearisation against freight25, docs/validation.md)."""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from solver import presets, stability
+from solver.mechanics.assembly import WheelsetForceBlocks
 from solver.mechanics.system import LinearSystem
+from solver.nonlinear import linear_critical_speed
 from solver.stability import build_model, freight25, locomotive, vehicle15
+from solver.stability.critical_speed import SpeedGrid, scan
 from solver.stability.modal import damping_ratios, eigenvalues, least_damped
 from solver.stability.wheelrail import Assumptions, wheelset_force_blocks
 from solver.units import from_si, to_si
 from tests.stability.chapter7_reductions import (
     RIGID,
     locomotive_from_mit,
+    matching_pair,
     rigid_freight_car_from_mit,
     rigid_mit,
+    wagon_wheelset_blocks,
+    with_wheelset_blocks,
 )
 
 FAMILIES = ["freight-three-piece", "locomotive-4axle", "locomotive-6axle"]
@@ -34,14 +40,11 @@ def spec(request):
 def _wheel_rail_removed(system: LinearSystem, spec,
                         assumptions: Assumptions = Assumptions()) -> LinearSystem:
     """The system without its wheel/rail blocks: suspension and inertia only."""
-    blocks = wheelset_force_blocks(spec, assumptions)
-    stiffness = system.stiffness.copy()
-    for name in system.dofs:
-        if name.startswith("wheelset") and name.endswith(".lateral"):
-            i = [system.dofs.index(name), system.dofs.index(name.replace("lateral", "yaw"))]
-            stiffness[np.ix_(i, i)] -= blocks.stiffness
-    return LinearSystem(system.dofs, system.mass, system.damping_suspension,
-                        np.zeros_like(system.mass), np.zeros_like(system.mass), stiffness)
+    none = np.zeros((2, 2))
+    bare = with_wheelset_blocks(system, wheelset_force_blocks(spec, assumptions),
+                                WheelsetForceBlocks(none, none, none))
+    return replace(bare, damping_creep=np.zeros_like(system.mass),
+                   damping_gyro=np.zeros_like(system.mass))
 
 
 # ---------------------------------------------------------------- check 1
@@ -331,18 +334,48 @@ def test_vehicle15_reference_is_unchanged_by_the_families():
 
 
 # ---------------------------------------------------------------- check 7
-@pytest.mark.xfail(strict=True, reason="issue 12 check 7 not met: in the mapped limit freight25 "
-                   "gives 37.8-39.2 m/s against the wagon linearisation's 44.2 m/s "
-                   "(docs/validation.md, 'Check 7')")
-def test_wagon_linearisation_and_freight25_agree_in_the_matching_limit():
-    import solver.nonlinear  # noqa: F401  (registers wagon42)
-    from solver.nonlinear import linear_critical_speed
-    from tests.stability.chapter7_reductions import freight_car_from_wagon
-
-    wagon = presets.load("indian-freight-empty").with_overrides(
-        {"primary.lateral_stiffness": RIGID / 100, "rail.lateral_stiffness": 1e11})
+@pytest.mark.parametrize("conicity", [0.02, 0.01, 0.005])
+def test_wagon_linearisation_and_freight25_agree_in_the_matching_limit(conicity):
+    """The matching limit is small conicity (r0·λ/a -> 0) at equal axle loads: the wagon's
+    tread forces differ from App. C's by factors 1 + O(r0·λ/a) (next test), which make the
+    gap -11.4 % at the preset's λ = 0.125 and -1.6, -0.2, -0.9 % at these λ
+    (docs/validation.md, "Check 7")."""
+    wagon, car = matching_pair(conicity)
     expected = linear_critical_speed(wagon).critical_speed
-    lam = wagon.wheel_rail.conicity
-    ours = stability.analyze(freight_car_from_wagon(wagon, contact_angle=lam,
-                                                    roll_coefficient=lam)).critical_speed
-    assert ours == pytest.approx(expected, rel=0.02)
+    assert stability.analyze(car).critical_speed == pytest.approx(expected, rel=0.02)
+
+
+def test_wagon_tread_forces_are_app_c_with_load_transfer_and_roll_rate():
+    """Term by term at λ = 0.125 (a cone on knife-edge rails, δ = atan λ), linear creep
+    (μ -> ∞), no spin creep or gyroscopic term: the wagon's normal loads N/(2 cos δ) scale
+    f11, f33 by g = cos(δ)^(-2/3); the roll-moment balance moves load between the wheels
+    under a lateral creep force, whose leaning normals add to it: κ = a/(c (a c − r0 s));
+    its lateral creepage has the roll rate r0·φ' = r0 λ y'/a. App. C (C-22..C-26) has
+    constant loads and ξy = y'/V − ψ."""
+    wagon, car = matching_pair(0.125, {"wheel_rail.friction_coefficient": 1e6,
+                                       "wheel_rail.creep.f12": "0 N*m",
+                                       "wheel_rail.creep.f22": "0 N*m**2",
+                                       "wheelset.spin_inertia": 1e-9})
+    app_c = wheelset_force_blocks(car)
+    ours = wagon_wheelset_blocks(wagon)
+    lam, a, r0 = 0.125, car.wheelset.contact_half_distance, car.wheelset.rolling_radius
+    c, s = np.cos(np.arctan(lam)), np.sin(np.arctan(lam))
+    g, kappa = c ** (-2 / 3), a / (c * (a * c - r0 * s))
+    gravity = (c + s * (2 * a * s + r0 * c) / (a * c - r0 * s)) / c
+    assert ours.damping_creep[0, 0] == pytest.approx(
+        app_c.damping_creep[0, 0] * g * kappa * (1 + r0 * lam / a), rel=1e-4)
+    assert ours.stiffness[0, 1] == pytest.approx(app_c.stiffness[0, 1] * g * kappa, rel=1e-4)
+    assert ours.damping_creep[1, 1] == pytest.approx(app_c.damping_creep[1, 1] * g, rel=1e-4)
+    assert ours.stiffness[1, 0] == pytest.approx(app_c.stiffness[1, 0] * g, rel=1e-4)
+    assert ours.stiffness[0, 0] == pytest.approx(app_c.stiffness[0, 0] * gravity, rel=1e-4)
+
+
+def test_freight25_with_the_wagons_wheel_rail_blocks_meets_the_wagon():
+    """At the preset's λ = 0.125 with every wagon term (saturation, spin, gyroscopic) the
+    whole gap sits in the wheel/rail blocks: freight25 with the wagon's linearised blocks
+    in place of App. C's is within 0.4 % of the wagon (its suspension, inertia mapping)."""
+    wagon, car = matching_pair(0.125)
+    system = with_wheelset_blocks(freight25.model(car), wheelset_force_blocks(car),
+                                  wagon_wheelset_blocks(wagon))
+    expected = linear_critical_speed(wagon).critical_speed
+    assert scan(system, SpeedGrid()).critical_speed == pytest.approx(expected, rel=0.01)
