@@ -66,7 +66,7 @@ NEST_SPRINGS = 7
 STIFFNESS_PROPORTIONAL_DAMPING = 0.004
 """[MBSim] bolsterSpringDampingFactor: its spring laws damp with c = 0.004 s · k; applied
 here to the adapters and the nests' longitudinal shear (without it the side frames'
-longitudinal mode, 33 Hz, is undamped and the scan reads ζ = ±1e-16 as unstable)."""
+longitudinal mode, 33 Hz, is undamped)."""
 ADAPTER_LONGITUDINAL = 13_134_500.0  # [MBSim] wheelBoxStiffMatrix(0,0), N/m
 ADAPTER_LATERAL = 8_756_300.0        # [MBSim] wheelBoxStiffMatrix(2,2), N/m
 NEST_SHEAR = NEST_SPRINGS * 208_548.33

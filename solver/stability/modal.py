@@ -4,7 +4,8 @@ For M q'' + C q' + K q = 0 the first-order form x' = A x, x = (q, q'), has eigen
 s = -ζω ± iω√(1-ζ²); a mode's damping ratio is ζ = -Re(s)/|s| and its frequency
 f = |Im(s)|/(2π) (MIT report Section 2.3.1: the critical speed is where the least-damped
 eigenvalue has zero damping). Eigenvalues below ``NEGLIGIBLE_EIGENVALUE`` in magnitude carry
-no damping information and are left out of the least-damped mode.
+no damping information and are left out of the least-damped mode; so are neutral modes
+(|ζ| < ``NEUTRAL_DAMPING``, an undamped mode's round-off), unless no other mode is left.
 """
 
 from __future__ import annotations
@@ -21,13 +22,21 @@ Eigenvalues = NDArray[np.inexact[Any]]
 
 NEGLIGIBLE_EIGENVALUE = 1e-6
 """|s| below this (1/s) is treated as a neutral rigid-body root, not a mode."""
+NEUTRAL_DAMPING = 1e-9
+"""|ζ| below this is read as ζ = 0, a neutral mode. An undamped mode's eigenvalues are ±iω;
+LAPACK returns Re s of the order of ε·‖A‖ instead, so ζ ~ ε·ω (±1e-16 on a 33-Hz
+undamped side-frame mode, ~1e-11 on a 1-kg body on a 1e10 N/m spring), whose sign is
+noise and read as an instability. A true crossing passes this band within
+1e-9/(dζ/dV) ≈ 1e-6 m/s, far below ``SPEED_TOLERANCE``."""
 
 
 def damping_ratios(eigenvalues: Eigenvalues) -> NDArray[np.float64]:
-    """ζ = -Re(s)/|s| elementwise (dimensionless); +inf where |s| is negligible."""
+    """ζ = -Re(s)/|s| elementwise (dimensionless); +inf where |s| is negligible, 0 where
+    |ζ| < ``NEUTRAL_DAMPING``."""
     magnitude = np.abs(eigenvalues)
     ok = magnitude > NEGLIGIBLE_EIGENVALUE
-    return np.where(ok, -eigenvalues.real / np.where(ok, magnitude, 1.0), np.inf)
+    zeta = np.where(ok, -eigenvalues.real / np.where(ok, magnitude, 1.0), np.inf)
+    return np.where(np.abs(zeta) < NEUTRAL_DAMPING, 0.0, zeta)
 
 
 def frequencies(eigenvalues: Eigenvalues) -> NDArray[np.float64]:
@@ -38,9 +47,15 @@ def frequencies(eigenvalues: Eigenvalues) -> NDArray[np.float64]:
 
 def least_damped(eigenvalues: Eigenvalues
                  ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """(ζ_min, f at ζ_min) along the last axis of an eigenvalue array."""
+    """(ζ_min, f at ζ_min) along the last axis of an eigenvalue array: the least damped of
+    the modes that are not neutral, or (0, the neutral mode's f) when only neutral modes
+    are left, so that an undamped mode neither reads as unstable nor hides the crossing
+    of a damped one."""
     zeta = damping_ratios(eigenvalues)
-    index = np.argmin(zeta, axis=-1)
+    ranked = np.where(zeta == 0.0, np.inf, zeta)
+    index = np.argmin(ranked, axis=-1)
+    only_neutral = np.isinf(np.take_along_axis(ranked, index[..., None], axis=-1)[..., 0])
+    index = np.where(only_neutral, np.argmin(zeta, axis=-1), index)
     pick = np.take_along_axis(eigenvalues, index[..., None], axis=-1)[..., 0]
     return np.take_along_axis(zeta, index[..., None], axis=-1)[..., 0], frequencies(pick)
 

@@ -38,7 +38,12 @@ from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq, linear_sum_assignment
 
 from solver.mechanics.system import LinearModel
-from solver.stability.modal import NEGLIGIBLE_EIGENVALUE, damping_ratios, frequencies
+from solver.stability.modal import (
+    NEGLIGIBLE_EIGENVALUE,
+    damping_ratios,
+    frequencies,
+    least_damped,
+)
 
 HUNTING = "hunting (kinematic)"
 """Name of the truck-side branch that goes unstable first (else the least damped one whose
@@ -186,7 +191,7 @@ def track(system: LinearModel, speeds: np.ndarray, values: np.ndarray, vectors: 
     kept = _upper_half_plane(roots)
     energy = _energy_shares(shapes[:, :, kept], _coordinate_mass(system), roots[:, kept])
     branches = [roots[:, b] for b in kept]
-    least = damping_ratios(values).min(axis=1)
+    least = least_damped(values)[0]
     critical = [_branch_critical_speed(speeds, roots[:, b], least, known_crossings)
                 for b in kept]
     names = _names(family, system.dofs, energy, branches, critical)
@@ -244,7 +249,7 @@ def _branch_critical_speed(speeds: np.ndarray, roots: np.ndarray, least: np.ndar
     branch is smooth by construction; on the presets this agrees with a Brent refinement
     on the eigenvalues to 3e-5 m/s, below ``SPEED_TOLERANCE``).
     """
-    unstable = np.flatnonzero(roots.real > 0)
+    unstable = np.flatnonzero(damping_ratios(roots) < 0)
     if unstable.size == 0:
         return None
     k = int(unstable[0])

@@ -24,7 +24,8 @@ RIGID = 1e10
 """Stiffness standing in for a rigid connection (N/m, N·m/rad)."""
 RIGID_DAMPING = 1e-4 * RIGID
 """Damping beside the rigid springs of the side frames, so that their stiff modes (kHz)
-are damped, not neutral (a neutral mode's ζ = ±1e-16 reads as unstable)."""
+are damped; without it they are neutral, which the scan reads as neutral too
+(``solver.stability.modal.NEUTRAL_DAMPING``, tests/stability/test_neutral_modes.py)."""
 LINEAR_WHEEL_RAIL = ("conicity", "conicity_amplitude", "contact_angle",
                      "contact_angle_difference", "roll_coefficient", "creep_fraction",
                      "nominal_normal_load", "tread", "wheel_profile", "rail_profile")
@@ -63,17 +64,18 @@ def locomotive_from_mit(spec: VehicleSpec) -> LocomotiveSpec:
 
 
 def rigid_freight_car_from_mit(spec: VehicleSpec, side_frame_yaw_inertia: float = 100.0,
-                               bolster_mass: float = 1.0) -> ThreePieceFreightCarSpec:
+                               bolster_mass: float = 1.0, rigid_damping: float = RIGID_DAMPING
+                               ) -> ThreePieceFreightCarSpec:
     """A three-piece car whose side frames are tied to the wheelsets and to each other (rigid
     adapters and warp): the MIT truck. The side frames carry the MIT truck's mass and, with
     the bolster, its yaw inertia; the spring nests are the MIT secondary lateral springs and
     the bolster, nearly massless on a rigid centre plate, moves with the carbody; the side
-    bearers are the secondary vertical springs."""
+    bearers are the secondary vertical springs. ``rigid_damping`` beside each rigid spring."""
     c, t, s = spec.carbody, spec.truck, spec.secondary
     d = spec.primary.half_spacing
     frame_mass = t.mass / 2
     bolster_yaw = t.yaw_inertia - 2 * (side_frame_yaw_inertia + frame_mass * d * d)
-    rigid = {"longitudinal_stiffness": RIGID, "longitudinal_damping": RIGID_DAMPING}
+    rigid = {"longitudinal_stiffness": RIGID, "longitudinal_damping": rigid_damping}
     return ThreePieceFreightCarSpec.parse({
         "carbody": {"mass": c.mass + c.payload_mass, "roll_inertia": c.roll_inertia,
                     "yaw_inertia": c.yaw_inertia,
@@ -85,11 +87,11 @@ def rigid_freight_car_from_mit(spec: VehicleSpec, side_frame_yaw_inertia: float 
                        "half_spacing": d},
         "truck": {"half_wheelbase": t.half_wheelbase},
         "wheelset": spec.wheelset.model_dump(),
-        "primary": {**rigid, "lateral_stiffness": RIGID, "lateral_damping": RIGID_DAMPING,
+        "primary": {**rigid, "lateral_stiffness": RIGID, "lateral_damping": rigid_damping,
                     "yaw_stiffness": RIGID},
         "secondary": {**rigid, "lateral_stiffness": s.lateral_stiffness,
                       "lateral_damping": s.lateral_damping,
-                      "vertical_stiffness": RIGID, "vertical_damping": RIGID_DAMPING,
+                      "vertical_stiffness": RIGID, "vertical_damping": rigid_damping,
                       "warp_stiffness": RIGID,
                       "yaw_stiffness": s.yaw_stiffness, "yaw_damping": s.yaw_damping,
                       "center_plate_lateral_stiffness": RIGID,
