@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from types import UnionType
+from typing import Annotated, Any, Union, get_args, get_origin
 
 import numpy as np
 from pydantic import BaseModel
+from pydantic.fields import FieldInfo
 
 from app.errors import InvalidInput
 from app.studies.schemas import Axis, ResolvedAxis
@@ -38,7 +40,7 @@ def field_unit(path: str, family: type[BaseModel] = VehicleSpec) -> str:
         if field is None:
             known = ", ".join(model.model_fields)
             raise SpecError([(path, f"no such field; fields here: {known}")])
-        annotation = field.annotation
+        annotation, metadata = _through_optional(field)
         if depth < len(parts) - 1:
             if not (isinstance(annotation, type) and issubclass(annotation, BaseModel)):
                 raise SpecError([(path, f"{'.'.join(parts[:depth + 1])} has no sub-fields")])
@@ -46,8 +48,34 @@ def field_unit(path: str, family: type[BaseModel] = VehicleSpec) -> str:
         elif annotation is not float:
             raise SpecError([(path, "is not a numeric field; a study axis must vary a number")])
         else:
-            return _unit_of(field.metadata)
+            return _unit_of(metadata)
     raise SpecError([(path, "is a group of fields; vary one of its numeric fields")])
+
+
+def _through_optional(field: FieldInfo) -> tuple[Any, list[Any]]:
+    """Annotation and metadata of a field, through ``X | None`` (an optional group or
+    number, e.g. ``secondary.snubber``, ``wheel_rail.conicity_amplitude``)."""
+    annotation: Any = field.annotation
+    metadata = list(field.metadata)
+    if get_origin(annotation) in (Union, UnionType):
+        kept = [arg for arg in get_args(annotation) if arg is not type(None)]
+        if len(kept) == 1:
+            annotation = kept[0]
+    if get_origin(annotation) is Annotated:
+        annotation, *extra = get_args(annotation)
+        metadata += extra
+    return annotation, metadata
+
+
+def check_groups_set(path: str, base: SpecModel) -> None:
+    """:class:`SpecError` naming ``path`` when an optional group on it is unset (None) in
+    ``base``: its other fields have no value to keep, so one field of it cannot be varied."""
+    parts = path.split(".")
+    for depth in range(1, len(parts)):
+        group = ".".join(parts[:depth])
+        if base.get_path(group) is None:
+            raise SpecError([(path, f"{group} is not set in the base vehicle (an optional "
+                                    f"group); give all of {group} there to vary {path}")])
 
 
 def _unit_of(metadata: list[Any]) -> str:
@@ -65,6 +93,8 @@ def resolve(axes: list[Axis], base: SpecModel) -> list[ResolvedAxis]:
     for i, axis in enumerate(axes):
         try:
             unit = axis_unit(axis.field, type(base))
+            if axis.field not in OPERATING:
+                check_groups_set(axis.field, base)
             values = _values(axis, unit, f"axes.{i}")
         except SpecError as exc:
             errors.extend((f"axes.{i}.field" if p == axis.field else p, m) for p, m in exc.errors)
@@ -87,6 +117,7 @@ def resolve_solve_for(solve_for: SolveFor, base: SpecModel) -> SolveFor:
     """The solved field's unit and its bracket in SI, checked against the field's rules."""
     try:
         unit = field_unit(solve_for.field, type(base))
+        check_groups_set(solve_for.field, base)
     except SpecError as exc:
         raise InvalidInput([("options.solve_for.field", m) for _, m in exc.errors]) from None
     bracket = []
