@@ -29,8 +29,9 @@ def test_a_growing_mode_beyond_the_tolerance_stays_unstable():
 
 
 def test_undamped_stiff_modes_leave_the_critical_speed_unchanged():
-    """The check-5 car with undamped rigid springs: its kHz side-frame modes are neutral
-    (ζ = ±1e-16 read as a kinematic instability at 0.5 m/s before the tolerance)."""
+    """The check-5 mapping of the MIT car with undamped rigid springs: its kHz side-frame
+    modes are neutral (ζ = ±1e-16 read as a kinematic instability at 0.5 m/s before the
+    tolerance)."""
     mit = presets.load("mit-conventional-new")
     damped = stability.analyze(rigid_freight_car_from_mit(mit))
     undamped = stability.analyze(rigid_freight_car_from_mit(mit, rigid_damping=0.0))
