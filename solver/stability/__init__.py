@@ -20,8 +20,8 @@ from solver.stability import freight25, locomotive, truck6, vehicle15
 from solver.stability.critical_speed import (
     BATCH_GRID,
     SpeedGrid,
+    critical_frequencies,
     first_crossings,
-    frequencies_at,
     scan,
 )
 from solver.stability.families import LinearFamily, family_of, register, resolve_model
@@ -152,4 +152,4 @@ def critical_speeds(specs: list[SpecModel], model: str | None = None,
     speeds = first_crossings(systems, grid)
     if not with_frequency:
         return speeds
-    return speeds, frequencies_at(systems, speeds)
+    return speeds, critical_frequencies(systems, speeds)

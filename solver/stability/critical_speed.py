@@ -28,6 +28,10 @@ from solver.stability.modal import eigenvalues, least_damped, least_damped_ratio
 
 SPEED_TOLERANCE = 1e-4
 """Absolute tolerance on a refined crossing speed, m/s."""
+UNSTABLE_SIDE = SPEED_TOLERANCE / 2
+"""The frequency of a crossing is read this far (m/s) on its unstable side: at the refined
+speed itself the crossing mode's |ζ| can be below ``NEUTRAL_DAMPING``, and a neutral mode
+is not the least-damped one (``solver.stability.modal``)."""
 
 
 @dataclass(frozen=True)
@@ -112,7 +116,8 @@ def scan(system: LinearModel, grid: SpeedGrid = SpeedGrid(),
     for low, high, destabilizing in sorted(brackets):
         speed = brentq(lambda v: least_damped_ratio(system, v), low, high,
                        xtol=SPEED_TOLERANCE)
-        _, f = least_damped(eigenvalues(system, np.array([speed])))
+        probe = speed + UNSTABLE_SIDE if destabilizing else speed - UNSTABLE_SIDE
+        _, f = least_damped(eigenvalues(system, np.array([probe])))
         crossings.append(Crossing(float(speed), float(f[0]),
                                   "destabilizing" if destabilizing else "restabilizing"))
     return Scan(speeds, zeta, freq, eig, crossings)
@@ -196,9 +201,11 @@ def _batched_first_crossings(systems: list[LinearSystem], grid: SpeedGrid,
     return result
 
 
-def frequencies_at(systems: list[LinearModel], speeds: np.ndarray) -> np.ndarray:
-    """Frequency (Hz) of the least-damped mode of each system at its own speed (NaN where
-    the speed is NaN); M, C, K systems of one size in one batched eigenvalue call."""
+def critical_frequencies(systems: list[LinearModel], critical: np.ndarray) -> np.ndarray:
+    """Frequency (Hz) of the mode that goes unstable at each system's critical speed (NaN
+    where that is NaN): the least-damped mode ``UNSTABLE_SIDE`` above it; M, C, K systems of
+    one size in one batched eigenvalue call."""
+    speeds = critical + UNSTABLE_SIDE
     result = np.full(len(systems), np.nan)
     rows = [int(k) for k in np.nonzero(np.isfinite(speeds))[0]]
     batched = [k for k in rows if isinstance(systems[k], LinearSystem)]
