@@ -11,7 +11,6 @@ from app.analyses.schemas import (
     AnalysisOut,
     AnalysisPage,
     CurvingRequest,
-    PlotLink,
     PlotList,
     StabilityRequest,
     Status,
@@ -19,8 +18,9 @@ from app.analyses.schemas import (
 from app.api.deps import DatabaseDep, SettingsDep
 from app.api.problems import responses
 from app.errors import Conflict, NotFound
-from app.plots.analysis import PLOTS
+from app.plots.analysis import analysis_plots
 from app.plots.render import IMAGE_RESPONSE, MEDIA_TYPES, ImageFormat, render
+from app.plots.schemas import PlotLink
 from app.plots.units import UnitSystem
 
 router = APIRouter(prefix="/analyses", tags=["analyses"])
@@ -81,11 +81,9 @@ def cancel_analysis(analysis_id: str, db: DatabaseDep) -> AnalysisOut:
 def _plot_links(out: AnalysisOut) -> PlotList:
     if out.result is None:
         return PlotList(result_type=None, plots=[])
-    plots = PLOTS[out.result.type]
     return PlotList(result_type=out.result.type, plots=[
-        PlotLink(name=name, title=(figure.__doc__ or name).split("\n")[0].rstrip("."),
-                 url=f"/analyses/{out.id}/plots/{name}.png")
-        for name, figure in plots.items()])
+        PlotLink(name=name, title=plot.title, url=f"/analyses/{out.id}/plots/{name}.png")
+        for name, plot in analysis_plots(out.result).items()])
 
 
 @router.get("/{analysis_id}/plots", responses=responses(401, 404, 422))
@@ -109,9 +107,9 @@ def get_analysis_plot(
     out = service.get(db, analysis_id)
     if out.result is None:
         raise Conflict(f"analysis {analysis_id} has no result (status {out.status})")
-    plots = PLOTS[out.result.type]
+    plots = analysis_plots(out.result, units)
     if name not in plots:
         raise NotFound("plot", name, detail=f"a {out.result.type} result has no {name!r} "
                                             f"plot; it has: {', '.join(plots)}")
-    figure = plots[name](out.result, units)
-    return Response(render(figure, image_format), media_type=MEDIA_TYPES[image_format])
+    return Response(render(plots[name].draw(), image_format),
+                    media_type=MEDIA_TYPES[image_format])

@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, Field, model_validator
 
+from app.plots.schemas import PlotLink
 from app.vehicles import VehicleInput
 from solver.curving.condition import CurveCondition
 from solver.curving.result import CurvingResult
@@ -101,14 +102,6 @@ class AnalysisOut(BaseModel):
         description="Result (SI) when status is succeeded; its type field says which: "
                     "stability.linear, stability.nonlinear or curving")
     error: JobError | None = Field(description="Error when status is failed")
-
-
-class PlotLink(BaseModel):
-    """One plot of an analysis's result."""
-
-    name: str = Field(description="Plot name, e.g. damping")
-    title: str = Field(description="What the plot shows")
-    url: str = Field(description="Path of the PNG (.svg for SVG; ?units=imperial for US units)")
 
 
 class PlotList(BaseModel):

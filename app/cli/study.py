@@ -56,8 +56,8 @@ def study(
     (out / "results.csv").write_text(csv_table(kind, axes, rows, units.value, solved))
     fields = [Field(a.field, a.unit) for a in axes]
     plots = study_plots(kind, fields, rows, units.value, frozenset(CURVE_FIELDS), TARGET_FIELD)
-    for name, figure in plots.items():
-        (out / f"{name}.png").write_bytes(render(figure, "png"))
+    for name, plot in plots.items():
+        (out / f"{name}.png").write_bytes(render(plot.draw(), "png"))
     failed = sum(r["error"] is not None for r in rows)
     typer.echo(f"{total} points, {failed} failed; results in {out}")
 

@@ -9,6 +9,7 @@ Fig. 5.15).
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -16,7 +17,7 @@ import numpy.typing as npt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from app.plots.render import new_figure
+from app.plots.render import Plot, new_figure
 from app.plots.units import ANGLE, FORCE, LENGTH, SMALL_ANGLE, SPEED, WORK, UnitSystem
 from solver.curving.result import CurvingResult
 from solver.nonlinear.result import NonlinearCriticalSpeed
@@ -235,21 +236,31 @@ def work_per_patch(result: CurvingResult, units: UnitSystem = "si") -> Figure:
     return fig
 
 
-STABILITY_PLOTS: dict[str, Callable[[StabilityResult, UnitSystem], Figure]] = {
-    "root-locus": root_locus,
-    "damping": damping_and_frequency,
-    "mode-shape": mode_shape,
+PlotFunction = Callable[[Any, UnitSystem], Figure]
+"""A figure of one result in a unit system."""
+
+PLOTS: dict[str, dict[str, tuple[str, PlotFunction]]] = {
+    "stability.linear": {
+        "root-locus": ("Root locus of every tracked mode over the speed scan", root_locus),
+        "damping": ("Damping ratio and frequency of the named modes vs speed",
+                    damping_and_frequency),
+        "mode-shape": ("Shape of the least-damped mode at the critical speed", mode_shape),
+    },
+    "stability.nonlinear": {
+        "bifurcation": ("Limit-cycle amplitude vs speed (bifurcation diagram)",
+                        bifurcation_diagram),
+    },
+    "curving": {
+        "positions": ("Wheelset excursions, angles of attack and wheel lateral forces",
+                      curving_positions),
+        "work": ("Work at every contact patch", work_per_patch),
+    },
 }
-NONLINEAR_PLOTS: dict[str, Callable[[NonlinearCriticalSpeed, UnitSystem], Figure]] = {
-    "bifurcation": bifurcation_diagram,
-}
-CURVING_PLOTS: dict[str, Callable[[CurvingResult, UnitSystem], Figure]] = {
-    "positions": curving_positions,
-    "work": work_per_patch,
-}
-PLOTS: dict[str, dict[str, Callable[..., Figure]]] = {
-    "stability.linear": STABILITY_PLOTS,
-    "stability.nonlinear": NONLINEAR_PLOTS,
-    "curving": CURVING_PLOTS,
-}
-"""Result type -> plot name -> figure function."""
+"""Result type -> plot name -> (title, figure function): what ``GET /analyses/{id}/plots``
+lists."""
+
+
+def analysis_plots(result: Any, units: UnitSystem = "si") -> dict[str, Plot]:
+    """The plots of one result (``result.type`` picks them), each drawn when asked for."""
+    return {name: Plot(title, partial(figure, result, units))
+            for name, (title, figure) in PLOTS[result.type].items()}

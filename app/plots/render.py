@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import io
-from typing import Literal
+from collections.abc import Callable
+from typing import Literal, NamedTuple
 
 import matplotlib
 
@@ -18,6 +19,14 @@ IMAGE_RESPONSE = {
                 for media in MEDIA_TYPES.values()},
 }
 """OpenAPI 200 response of a plot route: binary images only, so clients download bytes."""
+
+
+class Plot(NamedTuple):
+    """A plot that can be drawn: its title (what ``.../plots`` lists) and the function that
+    draws it, called only when the plot is asked for."""
+
+    title: str
+    draw: Callable[[], Figure]
 
 
 def new_figure(width: float = 7.0, height: float = 4.5) -> Figure:

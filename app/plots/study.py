@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 from dataclasses import dataclass
+from functools import partial
 from typing import Any, Literal, get_args
 
 import numpy as np
@@ -18,7 +19,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from app.plots.labels import field_name
-from app.plots.render import new_figure
+from app.plots.render import Plot, new_figure
 from app.plots.units import SPEED, WORK, UnitSystem, convert, display_unit, engineering, pretty
 
 OUTPUTS = {
@@ -172,22 +173,29 @@ STUDY_PLOT_NAMES: tuple[StudyPlotName, ...] = get_args(StudyPlotName)
 
 def study_plots(kind: str, fields: list[Field], rows: list[dict[str, Any]],
                 units: UnitSystem = "si", curve_fields: frozenset[str] = frozenset(),
-                target_field: str = "critical_speed") -> dict[str, Figure]:
-    """The plots a study of ``kind`` over ``fields`` has: its output against the first swept
-    spec field (grouped by a second axis), the trade-off, and a heat map for 2-D stability
-    grids. Target studies have none (their table is the result)."""
+                target_field: str = "critical_speed") -> dict[str, Plot]:
+    """The plots a study of ``kind`` over ``fields`` has, each drawn only when asked for: its
+    output against the first swept spec field (grouped by a second axis), the trade-off,
+    and a heat map for 2-D stability grids. Target studies have none (their table is the
+    result)."""
     swept = [f for f in fields if f.path != target_field]
     if kind == "target" or not swept:
         return {}
     x = next((f for f in swept if f.path not in curve_fields), swept[0])
     group = next((f for f in swept if f.path != x.path), None)
-    plots: dict[str, Figure] = {}
+    per = "" if group is None else f", one line per {field_name(group.path)}"
+    plots: dict[str, Plot] = {}
     if kind in ("stability", "tradeoff"):
-        plots["critical-speed"] = sweep(rows, x, "critical_speed", group, units)
+        plots["critical-speed"] = Plot(f"Critical speed vs {field_name(x.path)}{per}",
+                                       partial(sweep, rows, x, "critical_speed", group, units))
     if kind in ("curving", "tradeoff"):
-        plots["work"] = sweep(rows, x, "flanging_wheel_work", group, units)
+        plots["work"] = Plot(f"Flanging-wheel work vs {field_name(x.path)}{per}",
+                             partial(sweep, rows, x, "flanging_wheel_work", group, units))
     if kind == "tradeoff":
-        plots["tradeoff"] = tradeoff(rows, group, units)
+        plots["tradeoff"] = Plot(f"Flanging-wheel work vs critical speed{per}",
+                                 partial(tradeoff, rows, group, units))
     if kind == "stability" and group is not None:
-        plots["heat-map"] = heat_map(rows, x, group, "critical_speed", units)
+        plots["heat-map"] = Plot(f"Critical speed over {field_name(x.path)} and "
+                                 f"{field_name(group.path)}",
+                                 partial(heat_map, rows, x, group, "critical_speed", units))
     return plots

@@ -11,10 +11,11 @@ from app.api.deps import DatabaseDep, SettingsDep
 from app.api.problems import responses
 from app.errors import Conflict
 from app.plots.render import IMAGE_RESPONSE, MEDIA_TYPES, ImageFormat, render
+from app.plots.schemas import PlotLink
 from app.plots.study import Field, StudyPlotName, study_plots
 from app.plots.units import UnitSystem
 from app.studies import service
-from app.studies.schemas import StudyOut, StudyPage, StudyRequest
+from app.studies.schemas import StudyOut, StudyPage, StudyPlotList, StudyRequest
 from solver.studies import CURVE_FIELDS, TARGET_FIELD
 
 router = APIRouter(prefix="/studies", tags=["studies"])
@@ -88,6 +89,17 @@ def resume_study(study_id: str, db: DatabaseDep) -> StudyOut:
     return service.resume(db, study_id)
 
 
+@router.get("/{study_id}/plots", responses=responses(401, 404, 422))
+def list_study_plots(study_id: str, db: DatabaseDep) -> StudyPlotList:
+    """The plots this study has (by its kind and axes), with what each shows."""
+    out = service.get(db, study_id, 0, 0)
+    plots = study_plots(out.kind, [Field(a.field, a.unit) for a in out.axes], [],
+                        curve_fields=frozenset(CURVE_FIELDS), target_field=TARGET_FIELD)
+    return StudyPlotList(kind=out.kind, plots=[
+        PlotLink(name=name, title=plot.title, url=f"/studies/{out.id}/plots/{name}.png")
+        for name, plot in plots.items()])
+
+
 @router.get(
     "/{study_id}/plots/{name}.{image_format}", response_class=Response,
     responses={200: IMAGE_RESPONSE, **responses(401, 404, 409, 422)},
@@ -104,4 +116,5 @@ def get_study_plot(study_id: str, name: StudyPlotName, image_format: ImageFormat
     if name not in plots:
         raise Conflict(f"a {out.kind} study over these axes has no {name!r} plot; it has: "
                        f"{', '.join(plots) or 'none'}")
-    return Response(render(plots[name], image_format), media_type=MEDIA_TYPES[image_format])
+    return Response(render(plots[name].draw(), image_format),
+                    media_type=MEDIA_TYPES[image_format])

@@ -8,6 +8,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from app.analyses.schemas import Status
+from app.plots.schemas import PlotLink
 from app.vehicles import Override, VehicleInput
 from solver.studies import StudyOptions, check
 
@@ -185,3 +186,11 @@ class StudyPage(BaseModel):
 
     items: list[StudySummary] = Field(description="Studies on this page")
     next_cursor: str | None = Field(description="Pass as ?cursor= for the next page; null at end")
+
+
+class StudyPlotList(BaseModel):
+    """The plots a study has (they depend on its kind and axes; each draws the points finished
+    so far)."""
+
+    kind: str = Field(description="Kind of the study")
+    plots: list[PlotLink] = Field(description="Plots of that kind over these axes")

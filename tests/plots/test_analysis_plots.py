@@ -2,7 +2,7 @@
 
 import pytest
 
-from app.plots.analysis import CURVING_PLOTS, STABILITY_PLOTS
+from app.plots.analysis import PLOTS, analysis_plots
 from app.plots.render import render
 from app.plots.units import SPEED, WORK
 from solver import curving, presets
@@ -19,17 +19,18 @@ def curving_result():
     return curving.analyze(presets.load("mit-conventional-new"), degree_of_curve=10)
 
 
-@pytest.mark.parametrize("name", sorted(STABILITY_PLOTS))
+@pytest.mark.parametrize("name", sorted(PLOTS["stability.linear"]))
 @pytest.mark.parametrize("units", ["si", "imperial"])
 def test_stability_plots_render(stability_result, name, units):
-    figure = STABILITY_PLOTS[name](stability_result, units)
+    figure = analysis_plots(stability_result, units)[name].draw()
     assert render(figure, "png").startswith(b"\x89PNG")
     assert b"<svg" in render(figure, "svg")[:400]
 
 
-@pytest.mark.parametrize("name", sorted(CURVING_PLOTS))
+@pytest.mark.parametrize("name", sorted(PLOTS["curving"]))
 def test_curving_plots_render(curving_result, name):
-    assert render(CURVING_PLOTS[name](curving_result, "imperial"), "png").startswith(b"\x89PNG")
+    figure = analysis_plots(curving_result, "imperial")[name].draw()
+    assert render(figure, "png").startswith(b"\x89PNG")
 
 
 def test_imperial_display_converts_exactly():
@@ -39,25 +40,25 @@ def test_imperial_display_converts_exactly():
 
 def test_unknown_format_is_refused(stability_result):
     with pytest.raises(ValueError):
-        render(STABILITY_PLOTS["damping"](stability_result, "si"), "gif")
+        render(analysis_plots(stability_result, "si")["damping"].draw(), "gif")
 
 
 def test_damping_plot_draws_every_named_mode(stability_result):
-    damping = STABILITY_PLOTS["damping"](stability_result, "si").axes[0]
+    damping = analysis_plots(stability_result, "si")["damping"].draw().axes[0]
     labels = [text.get_text() for text in damping.get_legend().get_texts()]
     assert "hunting (kinematic)" in labels and "truck yaw" in labels
     assert len(labels) == len(stability_result.tracked_modes)
 
 
 def test_root_locus_limits_hold_the_lightly_damped_roots(stability_result):
-    axis = STABILITY_PLOTS["root-locus"](stability_result, "si").axes[0]
+    axis = analysis_plots(stability_result, "si")["root-locus"].draw().axes[0]
     left, right = axis.get_xlim()
     assert min(min(m.eigenvalue_real) for m in stability_result.tracked_modes) < -1000
     assert -200 < left < 0 < right  # not the -8806 1/s of the creep roots at walking speed
 
 
 def test_mode_shape_puts_lateral_and_angular_components_on_separate_axes(stability_result):
-    figure = STABILITY_PLOTS["mode-shape"](stability_result, "si")
+    figure = analysis_plots(stability_result, "si")["mode-shape"].draw()
     lateral, angular = figure.axes[0], figure.axes[1]
     assert lateral.get_ylabel() == "lateral amplitude [mm]"
     assert angular.get_ylabel() == "angular amplitude [mrad]"
@@ -65,31 +66,37 @@ def test_mode_shape_puts_lateral_and_angular_components_on_separate_axes(stabili
     assert all(t.get_text().endswith(".yaw") for t in angular.get_xticklabels())
 
 
-@pytest.mark.parametrize("name", sorted(STABILITY_PLOTS))
+@pytest.mark.parametrize("name", sorted(PLOTS["stability.linear"]))
 def test_results_stored_before_tracking_still_plot(stability_result, name):
     untracked = stability_result.model_copy(update={"tracked_modes": []})
-    assert render(STABILITY_PLOTS[name](untracked, "si"), "png").startswith(b"\x89PNG")
+    assert render(analysis_plots(untracked, "si")[name].draw(), "png").startswith(b"\x89PNG")
 
 
 def test_every_result_type_has_plots():
     from typing import get_args
 
     from app.analyses.schemas import AnalysisResult
-    from app.plots.analysis import PLOTS
 
     union = get_args(AnalysisResult)[0]
     types = {model.model_fields["type"].default for model in get_args(union)}
     assert set(PLOTS) == types and all(PLOTS.values())
 
 
+def test_plot_titles_are_whole_phrases():
+    """Titles are written for the listing, not cut from a docstring mid-sentence."""
+    titles = [title for plots in PLOTS.values() for title, _ in plots.values()]
+    assert all(t[0].isupper() and not t.endswith((".", ",", " the", " of")) for t in titles)
+    assert len(set(titles)) == len(titles)
+
+
 @pytest.mark.parametrize("units", ["si", "imperial"])
 def test_bifurcation_diagram_renders(units):
     """Rendering only: a branch shaped like a ramp-down (the solver's runs take minutes)."""
-    from app.plots.analysis import NONLINEAR_PLOTS
     from solver.nonlinear import NonlinearCriticalSpeed
 
     result = NonlinearCriticalSpeed(critical_speed=39.8, linear_critical_speed=48.0, branch=[
         {"speed": v, "amplitude": a, "frequency": f, "persistent": p, "flange_contacts": n}
         for v, a, f, p, n in [(55.2, 0.009, 1.9, True, 12), (45.2, 0.008, 1.7, True, 11),
                               (40.2, 0.007, 1.6, True, 10), (39.5, 0.001, None, False, 0)]])
-    assert render(NONLINEAR_PLOTS["bifurcation"](result, units), "png").startswith(b"\x89PNG")
+    figure = analysis_plots(result, units)["bifurcation"].draw()
+    assert render(figure, "png").startswith(b"\x89PNG")

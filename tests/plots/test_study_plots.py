@@ -46,3 +46,16 @@ def test_tradeoff_and_heat_map_render(grid_rows):
     assert render(tradeoff(grid_rows, group=CONICITY), "svg")
     fig = heat_map(grid_rows, KPX, CONICITY, "critical_speed")
     assert render(fig, "png").startswith(b"\x89PNG")
+
+
+def test_study_plots_are_listed_with_titles_and_drawn_only_when_asked(grid_rows, monkeypatch):
+    from app.plots import study
+
+    drawn = []
+    monkeypatch.setattr(study, "heat_map", lambda *args: drawn.append(args) or "figure")
+    plots = study.study_plots("stability", [KPX, CONICITY], grid_rows)
+    assert list(plots) == ["critical-speed", "heat-map"] and drawn == []
+    assert plots["critical-speed"].title == ("Critical speed vs primary longitudinal stiffness "
+                                             "k_px, one line per wheel/rail conicity λ")
+    assert plots["heat-map"].draw() == "figure" and len(drawn) == 1
+    assert study.study_plots("target", [KPX], grid_rows) == {}

@@ -293,6 +293,12 @@ def test_analysis_and_study_plots_are_served(live_server):
                60, "the study")
     plot = client.get(f"/studies/{study['id']}/plots/critical-speed.png")
     assert plot.status_code == 200 and plot.content.startswith(b"\x89PNG")
+    listed = client.get(f"/studies/{study['id']}/plots").json()
+    assert listed["kind"] == "stability"
+    assert [(p["name"], p["title"]) for p in listed["plots"]] == [
+        ("critical-speed", "Critical speed vs primary longitudinal stiffness k_px")]
+    assert client.get(listed["plots"][0]["url"]).content.startswith(b"\x89PNG")
+    _problem(client.get("/studies/st_0123456789abcdef012345/plots"), 404)
     _problem(client.get(f"/studies/{study['id']}/plots/tradeoff.png"), 409)
     _problem(client.get(f"/studies/{study['id']}/plots/nonsense.png"), 422)
 

@@ -59,17 +59,11 @@ export const cancelAnalysis = (analysisId) =>
 /** Bytes of a plot or a CSV (fetched, not linked, so that the bearer header goes along). */
 export const blob = async (path) => (await call(path)).blob();
 export const studyCsvPath = (studyId, units) => `/studies/${id(studyId)}/results.csv?units=${units}`;
-export const studyPlotPath = (studyId, name, units) =>
-  `/studies/${id(studyId)}/plots/${name}.png?units=${units}`;
-
-/** Plots a study of this kind can have; the API answers 409 for those it has not (e.g. a
- * heat map of a one-axis study), which the page leaves out. */
-export function studyPlotNames(study) {
-  return {
-    stability: ["critical-speed", "heat-map"],
-    curving: ["work"],
-    tradeoff: ["critical-speed", "work", "tradeoff"],
-  }[study.kind] || [];
+/** The plots a study has (GET /studies/{id}/plots): [{name, title, path}], `path` without the
+ * units. */
+export async function studyPlots(study) {
+  const listing = await json(`/studies/${id(study.id)}/plots`);
+  return listing.plots.map((plot) => ({ name: plot.name, title: plot.title, path: plot.url }));
 }
 
 /** "stability.linear", "stability.nonlinear" or "curving" (result.type where the API gives

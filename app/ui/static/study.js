@@ -63,8 +63,9 @@ function showResults(study) {
 }
 
 async function showPlots(study) {
-  const figures = await Promise.all(api.studyPlotNames(study).map(
-    (name) => plotFigure(api.studyPlotPath(study.id, name, unitSystem()), name)));
+  const plots = await api.studyPlots(study);
+  const figures = await Promise.all(plots.map(
+    (plot) => plotFigure(api.withUnits(plot.path, unitSystem()), plot.name, plot.title)));
   const shown = figures.filter(Boolean);
   $("#plots").replaceChildren(...(shown.length ? shown
     : [el("p", { class: "hint" }, "This study has no plots (its table is the result).")]));
