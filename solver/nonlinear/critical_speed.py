@@ -46,8 +46,9 @@ def hunting_disturbance(spec: FreightWagonSpec, speed: float) -> np.ndarray:
     a, _ = linearize(spec, speed)
     _, vector = least_damped_mode(a)
     shape = (vector / vector[np.argmax(np.abs(vector[S.WHEELSET_LATERAL:4]))]).real
-    scale = 0.9 * spec.wheel_rail.flange_clearance / np.max(np.abs(shape[:4]))
-    result: np.ndarray = centred_state(P.pack(spec, speed)) + scale * shape
+    p = P.pack(spec, speed)
+    scale = 0.9 * p[P.FLANGE_CLEARANCE] / np.max(np.abs(shape[:4]))
+    result: np.ndarray = centred_state(p) + scale * shape
     return result
 
 

@@ -6,8 +6,6 @@ out at the fixed indices below (module constants are compile-time constants for 
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from solver.spec.freight import FreightWagonSpec
@@ -62,27 +60,24 @@ N_PARAMETERS = 44
 def pack(spec: FreightWagonSpec, speed: float) -> np.ndarray:
     """Parameter vector of ``spec`` at forward ``speed`` (m/s, > 0).
 
-    The tread contact angle is that of a cone of conicity λ on a knife-edge rail,
-    δ_T = atan λ (Section 2); the flange patch sits at the tread radius at y_FC plus the flange
-    rise over y_FCTOL, r_0 + λ y_FC + y_FCTOL tan δ_F (Sections 2 and 3.4).
+    The wheel is the two-zone profile of Section 2 (``FreightWheelRail.two_zone_profile``):
+    λ, δ_T, y_FC, δ_F, r_F idealised from the fields (δ_T = atan λ, r_F = r_0 + λ y_FC +
+    y_FCTOL tan δ_F, Sections 2 and 3.4) or measured on ``wheel_rail.geometry``.
     """
     if speed <= 0:
         raise ValueError("speed must be positive (m/s)")
     ws, wr, prim, sec = spec.wheelset, spec.wheel_rail, spec.primary, spec.secondary
+    profile = wr.two_zone_profile(ws)
     p = np.zeros(N_PARAMETERS)
     p[SPEED] = speed
     p[ROLLING_RADIUS] = ws.rolling_radius
     p[CONTACT_HALF_DISTANCE] = ws.contact_half_distance
-    p[CONICITY] = wr.conicity
-    p[TREAD_CONTACT_ANGLE] = math.atan(wr.conicity)
-    p[FLANGE_CONTACT_ANGLE] = wr.flange_contact_angle
-    p[FLANGE_CLEARANCE] = wr.flange_clearance
+    p[CONICITY] = profile.conicity
+    p[TREAD_CONTACT_ANGLE] = profile.tread_contact_angle
+    p[FLANGE_CONTACT_ANGLE] = profile.flange_contact_angle
+    p[FLANGE_CLEARANCE] = profile.flange_clearance
     p[FLANGE_TOLERANCE] = wr.flange_tolerance
-    p[FLANGE_RADIUS] = (
-        ws.rolling_radius
-        + wr.conicity * wr.flange_clearance
-        + wr.flange_tolerance * math.tan(wr.flange_contact_angle)
-    )
+    p[FLANGE_RADIUS] = profile.flange_radius
     p[AXLE_LOAD] = ws.axle_load
     p[F11] = wr.creep_fraction * wr.creep.f11
     p[F12] = wr.creep_fraction * wr.creep.f12

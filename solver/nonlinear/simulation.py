@@ -117,7 +117,7 @@ def simulate(
     ``max_step`` (s; a flange contact lasts ≈10 ms) so that no contact is stepped over.
     """
     p = P.pack(spec, speed)
-    clearance = spec.wheel_rail.flange_clearance
+    clearance = p[P.FLANGE_CLEARANCE]
     if initial_state is None:
         if abs(initial_lateral_displacement) >= clearance:
             raise ValueError(

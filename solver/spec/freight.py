@@ -14,7 +14,10 @@ from typing import ClassVar, Literal
 
 from pydantic import Field, model_validator
 
+from solver.contact import two_zone
+from solver.contact.two_zone import TwoZoneProfile
 from solver.spec.base import SpecModel
+from solver.spec.geometry import Geometry
 from solver.spec.quantities import (
     Angle,
     Damping,
@@ -123,15 +126,26 @@ class FreightCreep(SpecModel):
 class FreightWheelRail(SpecModel):
     """Idealised wheel/rail contact of Sections 2, 3.1 and 3.4-3.7."""
 
-    conicity: Dimensionless = Field(gt=0, lt=1, description="λ, tread conicity")
-    flange_clearance: Length = Field(gt=0, description="y_FC, flange clearance, m")
+    conicity: Dimensionless = Field(
+        gt=0, lt=1, description="λ, tread conicity (from `geometry` when that is given)")
+    flange_clearance: Length = Field(
+        gt=0, description="y_FC, flange clearance, m (from `geometry` when that is given)")
     flange_tolerance: Length = Field(
         gt=0,
         description="y_FCTOL, lateral travel of the two-point (tread + flange) region: the "
         "rail deflection beyond which the wheel is taken to climb the flange, m",
     )
     flange_contact_angle: Angle = Field(
-        gt=0, lt=1.5, description="δ_F, contact angle of the flange patch, rad"
+        gt=0, lt=1.5,
+        description="δ_F, contact angle of the flange patch, rad (from `geometry` when given)"
+    )
+    geometry: Geometry | None = Field(
+        default=None, discriminator="source",
+        description=("Constraint functions (a profile pair or a contact table) that the "
+                     "two-zone profile is measured on: λ and δ_T at the centre, y_FC where "
+                     "the flange touches, δ_F and r_F there; they replace conicity, "
+                     "flange_clearance, flange_contact_angle and the idealised δ_T, r_F; "
+                     "null = the idealised profile of those fields"),
     )
     friction_coefficient: Dimensionless = Field(gt=0, description="μ, wheel-rail friction")
     creep_fraction: Dimensionless = Field(
@@ -141,6 +155,16 @@ class FreightWheelRail(SpecModel):
         gt=0, description="F_N*, patch normal load at which the creep coefficients apply, N"
     )
     creep: FreightCreep
+
+    def two_zone_profile(self, wheelset: FreightWheelset) -> TwoZoneProfile:
+        """λ, δ_T, y_FC, δ_F, r_F of the model's wheel: measured on ``geometry`` when it is
+        given, the paper's idealisation of the fields otherwise (solver.contact.two_zone)."""
+        if self.geometry is None:
+            return two_zone.from_parameters(self.conicity, self.flange_clearance,
+                                            self.flange_contact_angle,
+                                            wheelset.rolling_radius, self.flange_tolerance)
+        return two_zone.from_table(self.geometry.table(), wheelset.rolling_radius,
+                                   wheelset.contact_half_distance)
 
 
 class Rail(SpecModel):
@@ -185,4 +209,8 @@ class FreightWagonSpec(SpecModel):
             raise ValueError(
                 "truck.half_wheelbase must be smaller than carbody.truck_center_half_distance"
             )
+        try:
+            self.wheel_rail.two_zone_profile(self.wheelset)
+        except ValueError as exc:
+            raise ValueError(f"wheel_rail.geometry: {exc}") from None
         return self

@@ -25,11 +25,14 @@ HOSTILE = [
 
 
 @pytest.mark.parametrize("text", HOSTILE)
-def test_hostile_unit_strings_are_refused_in_milliseconds(text):
+def test_hostile_unit_strings_are_refused_at_once(text):
+    """Refused in ~10 us by the grammar; pint evaluating them held the GIL for >= 90 s. The
+    bound is loose (0.5 s) so that a loaded machine does not fail it; it still catches the
+    freeze by five orders of magnitude."""
     start = time.perf_counter()
     with pytest.raises(ValueError):
         to_si(text, "N/m")
-    assert time.perf_counter() - start < 0.05
+    assert time.perf_counter() - start < 0.5
 
 
 @pytest.mark.parametrize(
