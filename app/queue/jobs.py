@@ -104,21 +104,24 @@ def enqueue(
 
 
 def claim(
-    db: Database, worker: str, *, lease_seconds: float, max_deaths: int, now: float | None = None
+    db: Database, worker: str, *, lease_seconds: float, max_deaths: int, now: float | None = None,
+    reclaim: bool = True,
 ) -> Claim | None:
     """Atomically lease the next runnable job to ``worker``; None when nothing is runnable.
 
-    Runnable: queued, or running with an expired lease (its worker died). A reclaimed job
-    counts a death; at ``max_deaths`` deaths it is failed instead of run again, and a dead
-    attempt of a job whose cancellation was requested ends as cancelled.
+    Runnable: queued, or (with ``reclaim``) running with an expired lease (its worker died).
+    A reclaimed job counts a death; at ``max_deaths`` deaths it is failed instead of run
+    again, and a dead attempt of a job whose cancellation was requested ends as cancelled.
+    A worker just back from a database outage claims with ``reclaim=False``: every lease
+    expired during the outage, and their holders, alive, renew them on their next beat.
     """
     now = _now(now)
     with db.read_session() as session:  # an idle poll need not take the write lock
-        if session.scalars(_runnable(now).with_only_columns(Job.id)).first() is None:
+        if session.scalars(_runnable(now, reclaim).with_only_columns(Job.id)).first() is None:
             return None
     with db.write_session() as session:
         while True:
-            job = _next_runnable(session, db.sqlite, now)
+            job = _next_runnable(session, db.sqlite, now, reclaim)
             if job is None:
                 return None
             if job.state == RUNNING:
@@ -139,18 +142,19 @@ def claim(
                          worker, job.attempt, job.timeout)
 
 
-def _runnable(now: float) -> Select[Job]:
-    """Queued jobs and running ones whose lease expired, in claim order."""
+def _runnable(now: float, reclaim: bool = True) -> Select[Job]:
+    """Queued jobs and (with ``reclaim``) running ones whose lease expired, in claim order."""
+    expired = (Job.state == RUNNING) & (Job.lease_expires_at < now)
     return (
         select(Job)
-        .where((Job.state == QUEUED) | ((Job.state == RUNNING) & (Job.lease_expires_at < now)))
+        .where((Job.state == QUEUED) | expired if reclaim else Job.state == QUEUED)
         .order_by(Job.priority, Job.id)
         .limit(1)
     )
 
 
-def _next_runnable(session: Session, sqlite: bool, now: float) -> Job | None:
-    query = _runnable(now)
+def _next_runnable(session: Session, sqlite: bool, now: float, reclaim: bool) -> Job | None:
+    query = _runnable(now, reclaim)
     if not sqlite:
         query = query.with_for_update(skip_locked=True)
     return session.scalars(query).first()

@@ -43,6 +43,9 @@ BACKOFF_FIRST_SECONDS = 0.25
 """First pause before retrying a database call that failed; doubled up to the cap."""
 BACKOFF_CAP_SECONDS = 15.0
 """Longest pause between attempts to reach the database, s."""
+OUTAGE_GRACE_BEATS = 2
+"""Heartbeats after an outage during which expired leases are not reclaimed (their holders
+renew them first)."""
 
 Runner = Callable[[jobs.Claim, Database], Any]
 """Runs one job and returns its JSON-ready result, or a :class:`jobs.Completion`."""
@@ -93,6 +96,9 @@ class DatabaseState:
     def __init__(self, worker: str):
         self.worker = worker
         self.down_since: float | None = None
+        self.up_since: float | None = None
+        """When the database answered again after the last outage (monotonic); None if this
+        worker has seen none."""
         self._lock = threading.Lock()
 
     def failed(self, exc: Exception) -> None:
@@ -106,9 +112,17 @@ class DatabaseState:
     def answered(self) -> None:
         with self._lock:
             if self.down_since is not None:
+                self.up_since = time.monotonic()
                 log.warning("worker %s: database reachable again after %.1f s", self.worker,
-                            time.monotonic() - self.down_since)
+                            self.up_since - self.down_since)
                 self.down_since = None
+
+    def settled(self, seconds: float) -> bool:
+        """True when the database has answered for at least ``seconds`` since the last outage
+        (or there was none)."""
+        with self._lock:
+            return self.down_since is None and (
+                self.up_since is None or time.monotonic() - self.up_since >= seconds)
 
 
 def _unknown_kind(claim: jobs.Claim, db: Database) -> Any:
@@ -182,9 +196,14 @@ class WorkerProcess:
                 return result
 
     def _run_next(self) -> bool:
+        """Claim and run one job. For ``OUTAGE_GRACE_BEATS`` heartbeats after an outage the
+        worker claims queued jobs only: the leases that expired while nobody could renew
+        them belong to live workers, which renew them on their next beat (an outage longer
+        than the lease would otherwise count a death for every running job)."""
+        grace = OUTAGE_GRACE_BEATS * self.settings.heartbeat_seconds
         claim = self._with_database(lambda: jobs.claim(
             self.db, self.id, lease_seconds=self.settings.lease_seconds,
-            max_deaths=self.settings.max_deaths))
+            max_deaths=self.settings.max_deaths, reclaim=self.database.settled(grace)))
         if claim is None:
             return False
         self._claim = claim

@@ -23,8 +23,12 @@ pytestmark = [pytest.mark.slow, pytest.mark.postgres, pytest.mark.timeout(300)]
 
 ROOT = Path(__file__).resolve().parents[2]
 OUTAGE_SECONDS = 6.0
-"""Longer than several heartbeats, shorter than the lease: an outage, not a worker death."""
+"""Longer than several heartbeats: an outage, not a worker death."""
 SLOW_LEASE = {"RAILDYN_LEASE_SECONDS": "30"}
+"""A lease longer than the outage."""
+SHORT_LEASE = {"RAILDYN_LEASE_SECONDS": "3", "RAILDYN_HEARTBEAT_SECONDS": "1"}
+"""A lease shorter than the outage: every running job's lease expires during it, and a worker
+back first must not reclaim the others' (it did: deaths counted for live workers)."""
 STUDY_POINTS, CHUNK_POINTS = 2400, 300
 """Eight chunks of about 1.5 s each (15-DOF model): the outage falls inside the study."""
 
@@ -64,9 +68,12 @@ def _job_counts(url: str) -> tuple[int, int, int]:
     return int(row[0]), int(row[1] or 0), int(row[2] or 0)
 
 
-def test_outage_mid_study_503s_during_and_every_point_once_after(direct_url, proxy, tmp_path):
+@pytest.mark.parametrize("lease", [SLOW_LEASE, SHORT_LEASE], ids=["lease>outage",
+                                                                   "lease<outage"])
+def test_outage_mid_study_503s_during_and_every_point_once_after(direct_url, proxy, tmp_path,
+                                                                  lease):
     url = _through(proxy, direct_url)
-    env = {**SLOW_LEASE, "RAILDYN_STUDY_CHUNK_POINTS": str(CHUNK_POINTS)}
+    env = {**lease, "RAILDYN_STUDY_CHUNK_POINTS": str(CHUNK_POINTS)}
     server = Server(url, tmp_path / "api.log", env=env)
     workers = Workers(url, tmp_path / "workers.log", concurrency=2, env=env)
     client = server.client

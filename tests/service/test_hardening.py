@@ -223,6 +223,35 @@ def test_completion_is_retried_under_the_same_claim_through_database_blips(sqlit
     assert len(claims) == 4 and all(c is claims[0] for c in claims), "one claim, one token"
 
 
+def test_expired_leases_are_not_reclaimed_right_after_an_outage(sqlite_url, monkeypatch):
+    """An outage longer than the lease expires every running job's lease; a worker back
+    first claims queued jobs only for two heartbeats, so that the live holder renews its
+    lease instead of being counted dead (the reclaim still happens once it stays away)."""
+    job_id = _one_job(sqlite_url)
+    db = Database(sqlite_url)
+    holder = jobs.claim(db, "w:1:a", lease_seconds=30, max_deaths=3, now=0.0)
+    assert holder is not None
+    assert jobs.claim(db, "w:2:b", lease_seconds=30, max_deaths=3, now=100.0,
+                      reclaim=False) is None
+    assert jobs.heartbeat(db, holder, lease_seconds=30, now=101.0).held
+    assert jobs.claim(db, "w:2:b", lease_seconds=30, max_deaths=3, now=200.0) is not None
+    db.dispose()
+    assert _job(sqlite_url, job_id).deaths == 1
+
+    clock = iter(itertools.count(1000.0, 0.5))
+    monkeypatch.setattr("app.queue.worker.time.monotonic", lambda: next(clock))
+    worker = _worker(sqlite_url, {})
+    seen = []
+    monkeypatch.setattr(jobs, "claim", lambda *a, reclaim, **k: seen.append(reclaim))
+    worker._run_next()
+    worker.database.failed(OperationalError("SELECT", {}, Exception("connection refused")))
+    worker.database.answered()
+    worker._run_next()
+    for _ in range(int(4 * worker.settings.heartbeat_seconds)):  # 0.5 s per clock reading
+        worker._run_next()
+    assert seen[:2] == [True, False] and seen[-1] is True
+
+
 @pytest.mark.parametrize(("error", "state", "failures", "kind"), [
     (RuntimeError("Failed to converge after 100 iterations."), "failed", 1, "solver_error"),
     (OSError(28, "No space left on device"), "queued", 1, "internal"),
