@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from solver.contact.conicity import equilibrium_offset
 from solver.contact.geometry import FLANGE, LEFT, RIGHT, TREAD, ContactTable, flange_onset
 
 FIELDS = ("rolling_radius", "contact_angle", "lateral_position", "gap")
@@ -132,27 +133,35 @@ class ConstraintTable:
 
     def centre_coefficients(self, half_distance: float) -> CentreCoefficients:
         """The linear profile coefficients of MIT Section 2.5 / App. C from the table's
-        centre, by central differences over the two nodes next to y = 0 (the linearisation
-        "about the centered wheelset position" of Section 2.5), ``half_distance`` = a (m):
+        centre (the linearisation "about the centered wheelset position" of Section 2.5),
+        by central differences over ± the node spacing h about the equilibrium position y0,
+        ``half_distance`` = a (m):
 
             λ  = ½ dΔr/dy                        (C-1: r_L,R = r0 ± λy)
-            δ0 = ½ (δ_L + δ_R) at y = 0
+            δ0 = ½ (δ_L + δ_R) at y0
             Δ  = (a/2) d(δ_L - δ_R)/dy           (C-3: (δ_L - δ_R)/2 = Δ y/a)
             σ  = a dφ/dy                         (C-5: φ = σ y/a)
 
-        with r, δ of each wheel's contact point (``primary``)."""
-        c = self.centre_index()
-        lo, hi = c - 1, c + 1
-        span = self.y[hi] - self.y[lo]
+        with r, δ of each wheel's contact point (``primary``). y0 is where Δr changes sign
+        (``solver.contact.conicity.equilibrium_offset``, as the nominal conicity takes it):
+        y = 0 for a symmetric table, the centred position of a wheelset whose wheels differ
+        (asymmetric table), about which the linear models' y is measured."""
         delta_r = self.rolling_radius_difference()
+        y0 = equilibrium_offset(self.y, delta_r)
+        h = float(np.median(np.diff(self.y)))
         angle = self.primary("contact_angle")
-        angle_difference = angle[:, LEFT] - angle[:, RIGHT]
+        at = np.array([y0 - h, y0, y0 + h])
+
+        def sampled(values: NDArray[np.float64]) -> NDArray[np.float64]:
+            result: NDArray[np.float64] = np.interp(at, self.y, values)
+            return result
+        angle_difference = sampled(angle[:, LEFT] - angle[:, RIGHT])
         return CentreCoefficients(
-            conicity=float(0.5 * (delta_r[hi] - delta_r[lo]) / span),
-            contact_angle=float(0.5 * (angle[c, LEFT] + angle[c, RIGHT])),
+            conicity=float(0.25 * np.diff(sampled(delta_r)[::2])[0] / h),
+            contact_angle=float(0.5 * (sampled(angle[:, LEFT]) + sampled(angle[:, RIGHT]))[1]),
             contact_angle_difference=float(
-                0.5 * half_distance * (angle_difference[hi] - angle_difference[lo]) / span),
-            roll_coefficient=float(half_distance * (self.roll[hi] - self.roll[lo]) / span),
+                0.25 * half_distance * (angle_difference[2] - angle_difference[0]) / h),
+            roll_coefficient=float(0.5 * half_distance * np.diff(sampled(self.roll)[::2])[0] / h),
         )
 
     def flange_contact_displacement(self) -> float | None:

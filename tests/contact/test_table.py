@@ -152,3 +152,16 @@ def test_the_cli_writes_an_asymmetric_pair_as_an_asymmetric_table(tmp_path):
     assert not table.symmetric
     assert "# symmetry: asymmetric" in path.read_text()
     assert table.y.size == 241 and table.y[table.centre_index()] == 0.0
+
+
+def test_centre_coefficients_of_an_asymmetric_table_are_taken_at_its_equilibrium():
+    """A table whose Δr crosses zero at y0 ≠ 0 (wheels that differ) is linearised about y0,
+    where the nominal conicity is taken, not about y = 0: the Heumann pair shifted by five
+    nodes keeps its centre coefficients (on the old code δ0 moved by 5 nodes' worth of Δ)."""
+    symmetric = ConstraintTable.of(pair_table("heumann", "worn-rail"))
+    moved = ConstraintTable(  # moved(y) = symmetric(y + 5 nodes): Δr = 0 at y0 = -5 nodes
+        y=symmetric.y[:-5], symmetric=False,
+        **{name: getattr(symmetric, name)[5:] for name in ("roll", *FIELDS)})
+    expected, got = symmetric.centre_coefficients(0.7071), moved.centre_coefficients(0.7071)
+    for name in ("conicity", "contact_angle", "contact_angle_difference", "roll_coefficient"):
+        assert getattr(got, name) == pytest.approx(getattr(expected, name), rel=1e-9), name
