@@ -13,9 +13,11 @@ from solver.contact.table import FIELDS
 from solver.spec import SpecError
 
 INCH = 0.0254
-TABLE_2_3 = {  # λ, δ0, Δ, σ (Table 2.3, 'WHEEL RAIL INTERACTION PARAMETERS')
-    "mit-new-aar-1-20": (0.05, 0.05, 0.0, 0.05),
-    "mit-heumann": (0.20, 0.195, 4.0, 0.17),
+TABLE_2_3 = {  # λ, δ0, Δ, σ (Table 2.3, 'WHEEL RAIL INTERACTION PARAMETERS'), and the
+    # precision each is met to: the printed digits for the new wheel (its 1:20 cone has λ
+    # 0.0521 with the wheelset's roll), exactly for the Heumann wheel (imposed)
+    "mit-new-aar-1-20": ((0.05, 0.05, 0.0, 0.05), 0.005),
+    "mit-heumann": ((0.20, 0.195, 4.0, 0.17), 1e-9),
 }
 
 
@@ -32,7 +34,8 @@ def test_centre_values_are_table_2_3s(name):
     centre = mit_tables.builtin_table(name).centre_coefficients(mit_tables.TABLE_2_3_HALF_DISTANCE)
     got = (centre.conicity, centre.contact_angle, centre.contact_angle_difference,
            centre.roll_coefficient)
-    assert got == pytest.approx(TABLE_2_3[name], abs=1e-9)
+    expected, precision = TABLE_2_3[name]
+    assert got == pytest.approx(expected, abs=precision)
 
 
 @pytest.mark.parametrize("name, contact", [("mit-new-aar-1-20", "two-point"),

@@ -2,8 +2,11 @@
 tests/curving/test_chapter4.py and the tables of docs/validation.md.
 
 All cases: the loaded car (`<preset>-loaded`, docs/validation.md "Which car Chapter 4
-curves"), balanced running, rigid rails unless stated, front truck; the flanging wheel is the
-left (outer) wheel of the lead wheelset. 1 ft·lb/ft = 4.448 N.
+curves") on the MIT geometry rebuilt from the report's statements (built-in tables
+``mit-new-aar-1-20`` / ``mit-heumann``, docs/validation.md "The MIT geometry rebuilt"),
+balanced running, rigid rails unless stated, front truck; the flanging wheel is the left
+(outer) wheel of the lead wheelset. ``geometry="profiles"`` gives the same cases on the
+reconstructed profile pairs of the presets, for comparison. 1 ft·lb/ft = 4.448 N.
 
 Regenerate the markdown tables: ``PYTHONPATH=$PWD python tests/curving/mit_chapter4.py``.
 """
@@ -38,13 +41,29 @@ class Case:
     overrides: dict = field(default_factory=dict)
     below: float | None = None  # published "less than" bound, ft·lb/ft
 
-    def result(self) -> CurvingResult | str:
-        return _solve(self.preset, tuple(sorted(self.overrides.items())), self.degree)
+    def result(self, geometry: str = "rebuilt") -> CurvingResult | str:
+        return _solve(self.preset, tuple(sorted(self.overrides.items())), self.degree, geometry)
+
+
+REBUILT = {"new": "mit-new-aar-1-20", "heumann": "mit-heumann"}
+"""Built-in table of each preset wheel (solver.contact.mit_tables)."""
+
+
+def geometry_overrides(preset: str, geometry: str) -> dict:
+    """Overrides that put ``preset`` on the rebuilt table of its wheel (``geometry`` =
+    'rebuilt') or leave it on its profile pair ('profiles')."""
+    if geometry == "profiles":
+        return {}
+    wheels = next(w for w in REBUILT if f"-{w}" in preset)
+    return {"wheel_rail.wheel_profile": None, "wheel_rail.rail_profile": None,
+            "wheel_rail.geometry": {"source": "table", "builtin": REBUILT[wheels]}}
 
 
 @cache
-def _solve(preset: str, overrides: tuple, degree: float) -> CurvingResult | str:
-    spec = presets.load(preset).with_overrides(dict(overrides), hold_damping_ratio=True)
+def _solve(preset: str, overrides: tuple, degree: float,
+           geometry: str = "rebuilt") -> CurvingResult | str:
+    spec = presets.load(preset).with_overrides(
+        {**dict(overrides), **geometry_overrides(preset, geometry)}, hold_damping_ratio=True)
     try:
         return curving.analyze(spec, degree_of_curve=degree)
     except CurvingConvergenceError as exc:
@@ -110,11 +129,12 @@ TABLE_4_1 = {
 }
 
 
-def table_4_1_result(flexible: bool) -> CurvingResult:
+def table_4_1_result(flexible: bool, geometry: str = "rebuilt") -> CurvingResult:
     overrides = _kpx(5.0e5)
     if flexible:
         overrides["wheel_rail.rail_lateral_stiffness"] = FLEXIBLE_RAIL
-    result = _solve("mit-conventional-new-loaded", tuple(sorted(overrides.items())), 10)
+    result = _solve("mit-conventional-new-loaded", tuple(sorted(overrides.items())), 10,
+                    geometry)
     assert not isinstance(result, str), result
     return result
 
@@ -143,9 +163,21 @@ def _difference(ours: float, published: float) -> str:
     return f"{100 * (ours / published - 1):+.0f} %"
 
 
+def _work_cell(case: Case, geometry: str) -> tuple[str, str, str]:
+    """(ours, difference, lead angle of attack) of one case on one geometry."""
+    result = case.result(geometry)
+    if isinstance(result, str):
+        return "no equilibrium", "—", "—"
+    work = result.flanging_wheel_work / FT_LB_PER_FT
+    aoa = float(np.degrees(result.trucks[0].wheelsets[0].angle_of_attack))
+    if case.below is not None:
+        return f"{work:.1f}", "within" if work < case.below else "above", f"{aoa:.3f}"
+    return f"{work:.1f}", _difference(work, case.published_work), f"{aoa:.3f}"
+
+
 def markdown() -> str:
     lines = [("### Table 4.1 — conventional truck, k_px 5.0e5 lb/ft, new wheels, 10° curve "
-              "(loaded car)"), "",
+              "(loaded car, rebuilt geometry)"), "",
              ("| quantity | published rigid | ours rigid | difference | published flexible "
               "(k_rail 5e6 lb/ft) | ours flexible | difference |"), "|---|---|---|---|---|---|---|"]
     rigid, flexible = (table_4_1_values(table_4_1_result(f)) for f in (False, True))
@@ -154,21 +186,15 @@ def markdown() -> str:
                      f"{_difference(rigid[name], pub_rigid)} | {pub_flex:g} | "
                      f"{flexible[name]:.4g} | {_difference(flexible[name], pub_flex)} |")
     lines += ["", ("### Tables 4.2–4.5 and Section 4.2 — flanging-wheel work, ft·lb/ft "
-                   "(loaded car)"), "",
-              "| case | published | ours | difference | lead angle of attack (deg) |",
-              "|---|---|---|---|---|"]
+                   "(loaded car, rebuilt geometry)"), "",
+              ("| case | published | ours | difference | lead angle of attack (deg) | "
+               "on the profile pairs | difference |"), "|---|---|---|---|---|---|---|"]
     for case in section_4_2_cases() + table_cases():
-        result = case.result()
-        if isinstance(result, str):
-            lines.append(f"| {case.label} | {case.published_work} | no equilibrium | — | "
-                         f"{result[:60]} |")
-            continue
-        work = result.flanging_wheel_work / FT_LB_PER_FT
-        aoa = float(np.degrees(result.trucks[0].wheelsets[0].angle_of_attack))
         published = f"< {case.below:g}" if case.below is not None else f"{case.published_work}"
-        difference = ("within" if work < case.below else "above") if case.below is not None \
-            else _difference(work, case.published_work)
-        lines.append(f"| {case.label} | {published} | {work:.1f} | {difference} | {aoa:.3f} |")
+        ours, difference, aoa = _work_cell(case, "rebuilt")
+        before, before_difference, _ = _work_cell(case, "profiles")
+        lines.append(f"| {case.label} | {published} | {ours} | {difference} | {aoa} | "
+                     f"{before} | {before_difference} |")
     return "\n".join(lines)
 
 

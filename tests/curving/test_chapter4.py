@@ -1,8 +1,9 @@
-"""MIT report Chapter 4 on the loaded car: Table 4.1 (rigid and flexible rails), Section 4.2
-and Tables 4.2–4.5 (cases and published values in mit_chapter4.py; all tabulated in
-docs/validation.md). Targets (issue 10): flanging-wheel and total work within 15 % for new
-wheels and 20 % for Heumann wheels (plus half a unit: the report rounds to whole ft·lb/ft),
-angle of attack within 0.05°. Misses are strict xfails with their reason.
+"""MIT report Chapter 4 on the loaded car and the rebuilt MIT geometry (built-in tables
+mit-new-aar-1-20 / mit-heumann, solver.contact.mit_tables): Table 4.1 (rigid and flexible
+rails), Section 4.2 and Tables 4.2–4.5 (cases and published values in mit_chapter4.py; all
+tabulated in docs/validation.md). Targets (issue 10): flanging-wheel and total work within
+15 % for new wheels and 20 % for Heumann wheels (plus half a unit: the report rounds to whole
+ft·lb/ft), angle of attack within 0.05°. Misses are strict xfails with their reason.
 """
 
 from __future__ import annotations
@@ -19,14 +20,20 @@ from mit_chapter4 import (
 
 pytestmark = pytest.mark.slow
 
-TREAD_ONLY = ("our new-wheel tread is a straight 1:20 cone to the flange root: the soft "
-              "truck's lead wheelset reaches the 0.32 in flange clearance near 2°, the "
-              "report's not below 2.5° (validation.md, issue 10)")
-FLANGE_HEIGHT = ("flange point height above the tread point at the two-point jump of our "
-                 "reconstructed new wheel sets the work level (validation.md, issue 10)")
-HEUMANN = ("reconstructed Heumann profile: centre δ0 0.05, σ 0.05, Δ 8.3 where Table 2.3 "
-           "gives 0.195, 0.17, 4.0 (validation.md, issue 10)")
-FORCED_EARLY = ("forced-steered trucks on our new wheel flange at 2.5–5° where the report's "
+TREAD_ONLY = ("the new wheel's tread is the straight 1:20 cone the report states up to the "
+              "0.32 in clearance: our soft truck's lead wheelset sits ~0.15 in outside the "
+              "pure-rolling line and flanges from ~1.3°, the report's not below 2.5° "
+              "(validation.md, issue 10)")
+FLANGE_HEIGHT = ("flange point 0.38 in above the tread point at the two-point jump (reconstructed "
+                 "rail corner; the report does not state it) sets the work level "
+                 "(validation.md, issue 10)")
+HEUMANN_CLIMB = ("rebuilt Heumann table: Table 2.3 centre met, but the climb from the tread to "
+                 "the 65° flange (0.19-0.31 in, where the work is done) is the reconstruction's; "
+                 "the report's Fig. F.4 is not legible (validation.md, issue 10)")
+HEUMANN_FORCED = ("forced-steered trucks on the rebuilt Heumann table stay nearer the tread than "
+                  "the report's (Table 2.3's δ0 0.195 centres them harder than the "
+                  "reconstruction did): " + HEUMANN_CLIMB)
+FORCED_EARLY = ("forced-steered trucks on the new wheel flange at 2.5–5° where the report's "
                 "stay on the tread: " + TREAD_ONLY)
 
 MISSES = {
@@ -35,17 +42,25 @@ MISSES = {
     "Section 4.2 baseline 10°": FLANGE_HEIGHT,
     "Table 4.2 conventional new 5°": FLANGE_HEIGHT,
     "Table 4.2 conventional new 10°": FLANGE_HEIGHT,
+    "Table 4.2 conventional heumann 5°": HEUMANN_CLIMB,
+    "Table 4.2 conventional heumann 10°": HEUMANN_CLIMB,
     "Table 4.3 ssr new 5°": FLANGE_HEIGHT,
     "Table 4.3 ssr new 10°": FLANGE_HEIGHT,
+    "Table 4.3 ssr heumann 2.5°": HEUMANN_CLIMB,
+    "Table 4.3 ssr heumann 5°": HEUMANN_CLIMB,
+    "Table 4.3 ssr heumann 10°": HEUMANN_CLIMB,
     "Table 4.4 fsr1 new 2.5°": FORCED_EARLY,
     "Table 4.4 fsr1 new 5°": FORCED_EARLY,
     "Table 4.4 fsr1 new 20°": FLANGE_HEIGHT,
+    "Table 4.4 fsr1 heumann 10°": HEUMANN_FORCED,
+    "Table 4.4 fsr1 heumann 20°": HEUMANN_FORCED,
     "Table 4.5 fsr2 new 2.5°": FORCED_EARLY,
     "Table 4.5 fsr2 new 5°": FORCED_EARLY,
     "Table 4.5 fsr2 new 10°": FORCED_EARLY,
     "Table 4.5 fsr2 new 20°": FLANGE_HEIGHT,
-    **{c.label: HEUMANN for c in table_cases() if "heumann" in c.label and c.label not in (
-        "Table 4.4 fsr1 heumann 2.5°", "Table 4.4 fsr1 heumann 5°")},
+    "Table 4.5 fsr2 heumann 5°": HEUMANN_FORCED,
+    "Table 4.5 fsr2 heumann 10°": HEUMANN_FORCED,
+    "Table 4.5 fsr2 heumann 20°": HEUMANN_FORCED,
 }
 
 
