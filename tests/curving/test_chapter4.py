@@ -22,7 +22,7 @@ pytestmark = pytest.mark.slow
 
 TREAD_ONLY = ("the new wheel's tread is the straight 1:20 cone the report states up to the "
               "0.32 in clearance: our soft truck's lead wheelset sits ~0.15 in outside the "
-              "pure-rolling line and flanges from ~1.3°, the report's not below 2.5° "
+              "pure-rolling line and flanges from 1.0-1.5°, the report's not below 2.5° "
               "(validation.md, issue 10)")
 FLANGE_HEIGHT = ("flange point 0.38 in above the tread point at the two-point jump (reconstructed "
                  "rail corner; the report does not state it) sets the work level "
