@@ -382,3 +382,21 @@ def test_a_spec_naming_a_contact_table_file_on_the_server_is_refused(live_server
         "/analyses/curving", json={"spec": spec, "options": {"degree_of_curve": 5}}), 422)
     assert "cannot name a file on the server" in problem["errors"][0]["message"]
     assert "secret column" not in str(problem)
+
+
+def test_a_builtin_contact_table_is_accepted_by_name_and_an_unknown_one_is_a_422(live_server):
+    """wheel_rail.geometry {source: table, builtin: NAME}: the MIT geometry rebuilt
+    (solver.contact.mit_tables); an unknown name is refused naming the field."""
+    from solver import presets
+
+    spec = presets.load("mit-conventional-heumann-loaded").model_dump(mode="json")
+    spec["wheel_rail"].update(wheel_profile=None, rail_profile=None,
+                              geometry={"source": "table", "builtin": "mit-heumann"})
+    accepted = live_server.client.post(
+        "/analyses/curving", json={"spec": spec, "options": {"degree_of_curve": 5}})
+    assert accepted.status_code == 202, accepted.text
+    spec["wheel_rail"]["geometry"]["builtin"] = "mit-old"
+    problem = _problem(live_server.client.post(
+        "/analyses/curving", json={"spec": spec, "options": {"degree_of_curve": 5}}), 422)
+    assert problem["errors"][0]["field"].startswith("spec.wheel_rail.geometry")
+    assert "mit-heumann" in problem["errors"][0]["message"]
