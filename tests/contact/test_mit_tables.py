@@ -65,3 +65,16 @@ def test_an_unknown_builtin_table_names_the_field():
             "wheel_rail.geometry": {"source": "table", "builtin": "mit-old"}})
     field, message = info.value.errors[0]
     assert field.startswith("wheel_rail.geometry") and "mit-heumann" in message
+
+
+def test_the_linear_models_on_the_heumann_table_are_table_2_3s():
+    """λ, δ0, Δ, σ from the table's centre (linear_from_geometry) give the critical speed of
+    Table 2.3's coefficients: the stability tables are unaffected by the rebuilt geometry."""
+    from solver.stability import analyze
+    base = presets.load("mit-conventional-heumann")
+    on_table = base.with_overrides({
+        "wheel_rail.wheel_profile": None, "wheel_rail.rail_profile": None,
+        "wheel_rail.geometry": {"source": "table", "builtin": "mit-heumann"},
+        "wheel_rail.linear_from_geometry": True})
+    assert analyze(on_table).critical_speed == pytest.approx(analyze(base).critical_speed,
+                                                             rel=1e-9)
