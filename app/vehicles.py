@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import TypeVar, cast
+from typing import Annotated, Any, TypeVar, cast
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
 
 from app.errors import InvalidInput
 from solver import presets, stability
@@ -20,6 +20,28 @@ OptionsT = TypeVar("OptionsT")
 Vehicle = VehicleSpec | FreightWagonSpec | ThreePieceFreightCarSpec | LocomotiveSpec
 """A whole-vehicle spec: one of the families ``solver.spec.spec_class`` dispatches to (the
 solver types them as their common base ``SpecModel``, which also covers sub-models)."""
+
+
+def _family(value: Any) -> str:
+    """The ``kind`` of a spec (a dict on input, a model on output); generic-truck if unset."""
+    kind = value.get("kind") if isinstance(value, dict) else getattr(value, "kind", None)
+    return str(kind) if kind is not None else "generic-truck"
+
+
+FAMILY_TAGS = frozenset({"generic-truck", "three-piece-freight", "three-piece-freight-car",
+                         "locomotive"})
+"""The ``kind`` values that tag the members of ``VehicleFamily`` (validation errors carry
+the tag after ``spec`` in their location)."""
+
+VehicleFamily = Annotated[
+    Annotated[VehicleSpec, Tag("generic-truck")]
+    | Annotated[FreightWagonSpec, Tag("three-piece-freight")]
+    | Annotated[ThreePieceFreightCarSpec, Tag("three-piece-freight-car")]
+    | Annotated[LocomotiveSpec, Tag("locomotive")],
+    Discriminator(_family),
+]
+"""A whole-vehicle spec chosen by its ``kind``, so that a bad spec's errors are those of its
+own family only (tried in turn, every other family's errors followed the real one)."""
 
 
 def as_vehicle(spec: SpecModel) -> Vehicle:
@@ -49,7 +71,7 @@ class VehicleInput(BaseModel):
                     "to the preset or spec, e.g. {\"primary.longitudinal_stiffness\": "
                     "\"1.08e5 lbf/ft\"}",
     )
-    spec: VehicleSpec | FreightWagonSpec | ThreePieceFreightCarSpec | LocomotiveSpec | None = Field(
+    spec: VehicleFamily | None = Field(
         default=None, description="A full vehicle spec (SI numbers or strings with units), by "
                                   "`kind`: a generic-truck vehicle (generic-truck, default), the "
                                   "three-piece freight wagon (three-piece-freight), a freight "

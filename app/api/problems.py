@@ -17,6 +17,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from app.db.engine import UNAVAILABLE
 from app.errors import InvalidInput, ServiceError, Unauthorized
+from app.vehicles import FAMILY_TAGS
 
 MEDIA_TYPE = "application/problem+json"
 RETRY_AFTER_SECONDS = 5
@@ -59,10 +60,13 @@ def problem_response(status: int, detail: str, *, title: str | None = None,
 
 
 def _field_path(loc: tuple[Any, ...]) -> str:
-    """``("body", "spec", "primary", "mass")`` -> ``spec.primary.mass``; union branch tags
-    such as ``function-before[...]`` are dropped; the body as a whole is ``(root)``."""
+    """``("body", "spec", "locomotive", "primary", "mass")`` -> ``spec.primary.mass``: union
+    branch tags such as ``function-before[...]`` and the vehicle family's tag after
+    ``spec`` are dropped; the body as a whole is ``(root)``."""
     parts = [str(p) for p in loc[1:] if not (isinstance(p, str) and "[" in p)]
-    return ".".join(parts) or "(root)"
+    kept = [p for i, p in enumerate(parts)
+            if not (i > 0 and parts[i - 1] == "spec" and p in FAMILY_TAGS)]
+    return ".".join(kept) or "(root)"
 
 
 def validation_errors(exc: RequestValidationError) -> list[tuple[str, str]]:

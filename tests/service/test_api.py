@@ -406,3 +406,18 @@ def test_a_builtin_contact_table_is_accepted_by_name_and_an_unknown_one_is_a_422
         "/analyses/curving", json={"spec": spec, "options": {"degree_of_curve": 5}}), 422)
     assert problem["errors"][0]["field"].startswith("spec.wheel_rail.geometry")
     assert "mit-heumann" in problem["errors"][0]["message"]
+    assert len(problem["errors"]) == 1, "only the errors of the spec's own family"
+
+
+def test_a_bad_spec_gets_the_errors_of_its_own_family_only(live_server):
+    """The spec is chosen by its kind: a locomotive missing fields lists the locomotive's
+    missing fields (before, every other family's errors followed: 32 for this body)."""
+    problem = _problem(live_server.client.post(
+        "/analyses/stability", json={"spec": {"kind": "locomotive", "name": "x"}}), 422)
+    fields = [e["field"] for e in problem["errors"]]
+    assert "spec.axles_per_truck" in fields and len(fields) == 7
+    assert all(f.startswith("spec.") and "locomotive" not in f for f in fields)
+    unknown = _problem(live_server.client.post(
+        "/analyses/stability", json={"spec": {"kind": "monorail"}}), 422)
+    assert unknown["errors"][0]["field"] == "spec" and "locomotive" in unknown["errors"][0][
+        "message"]
