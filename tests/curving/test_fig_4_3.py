@@ -19,9 +19,9 @@ from mit_fig_4_3 import (
 SATURATES_EARLY = (
     "our flange patch is in full slip (β ≥ 3) from the onset of flange contact up to ~11,400 lb "
     "and leaves it as it takes load: at the two-point jump its longitudinal creepage is fixed "
-    "by r_F - r_T (0.382 in: 0.027, 0.024 after the spin balance) and f33·|ξx|/(μN) ∝ N^(-1/3) (G-10), "
-    "so a lightly loaded flange patch is always saturated; the report's 'not until 14,000 lb' "
-    "needs |ξx| < 0.008 at 1,000 lb (validation.md, issue 10)")
+    "by r_F - r_T (0.382 in: 0.027, 0.024 after the spin balance) and f33·|ξx|/(μN) ∝ "
+    "N^(-1/3) (G-10), so a lightly loaded flange patch is always saturated; the report's "
+    "'not until 14,000 lb' needs |ξx| < 0.008 at 1,000 lb (validation.md, issue 10)")
 
 
 def plotted() -> list[Point]:
