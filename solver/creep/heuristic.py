@@ -25,6 +25,18 @@ def saturation(beta: float) -> float:
 
 
 @njit(cache=True)
+def saturation_slope(beta: float) -> float:
+    """dε/dβ of eq. (G-11): -1/3 + 2β/27 for β < 3, -1/β² for β ≥ 3 (both -1/9 at β = 3).
+
+    Not part of the law: the curving solver's exact Jacobian needs it
+    (:mod:`solver.curving.tangents`).
+    """
+    if beta < 3.0:
+        return -1.0 / 3.0 + 2.0 * beta / 27.0
+    return -1.0 / (beta * beta)
+
+
+@njit(cache=True)
 def _saturation_of_each(beta: np.ndarray) -> np.ndarray:
     out = np.empty(beta.size)
     for k in range(beta.size):

@@ -41,8 +41,8 @@ Array = NDArray[np.float64]
 # Layout of the kernel's output per patch (last axis of a (2, 2, FIELDS) array).
 POSITION, NORMAL, LONGITUDINAL, LATERAL, CREEPAGE, CREEP, FORCE, MOMENT = (
     slice(3 * i, 3 * i + 3) for i in range(8))
-WORK, RADIUS, ANGLE, LOAD = 24, 25, 26, 27
-FIELDS = 28
+WORK, RADIUS, ANGLE, LOAD, AZIMUTH = 24, 25, 26, 27, 28
+FIELDS = 29
 
 
 @dataclass(frozen=True)
@@ -90,7 +90,7 @@ class PatchState:
     creep: (F_x', F_y' [N], M_z' [N·m]) on the wheel in contact-plane axes. force, moment:
     total patch force on the wheel and its moment about the wheelset centre. work: J/m.
     radius, angle: rolling radius (m) and contact angle δ in the wheelset frame (rad).
-    normal_load: N.
+    normal_load: N. azimuth: α of the patch on the wheel circle, rad.
     """
 
     data: Array
@@ -143,6 +143,10 @@ class PatchState:
     @property
     def normal_load(self) -> Array:
         return self.data[..., LOAD]
+
+    @property
+    def azimuth(self) -> Array:
+        return self.data[..., AZIMUTH]
 
 
 def wheelset_contact(arrays: ContactArrays, excursions: Array, lateral: float, yaw: float,
@@ -275,3 +279,4 @@ def _patches(y, lateral_position, rolling_radius, contact_angle, roll_table, exc
             o[RADIUS] = radius
             o[ANGLE] = angle
             o[LOAD] = nl
+            o[AZIMUTH] = azimuth

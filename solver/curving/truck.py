@@ -15,9 +15,9 @@ Cant deficiency loads each body with m·g·φ_d and the coupler adds a lateral f
 half carbody (B vector, eq. H-6). The wheel/rail forces come from
 ``solver.curving.wheelset``.
 The unknowns of both wheelsets and the truck are solved together by Newton's method with
-continuation in curvature from tangent track; the Jacobian is exact for the suspension and
-taken by forward differences inside one compiled call for each wheelset's contact block
-(MINPACK hybrj and Levenberg-Marquardt with the same Jacobian as fallbacks).
+continuation in curvature from tangent track; the Jacobian is exact, the contact block's
+included (``solver.curving.tangents``), with MINPACK hybrj and Levenberg-Marquardt on the
+same Jacobian as fallbacks.
 """
 
 from __future__ import annotations
@@ -57,9 +57,6 @@ LATERAL_STEP = 8.0
 """Largest Newton step of a lateral displacement, in units of LENGTH_SCALE (8 mm, about a
 flange clearance): from tangent track the tread's linear response overshoots the flange
 by several clearances, and the contact-mode residual then saturates."""
-FD_STEP = 1.5e-8
-"""Forward-difference step of the contact block's Jacobian, in units of each variable's
-scale (≈ sqrt of machine epsilon)."""
 
 
 class CurvingConvergenceError(RuntimeError):
@@ -132,7 +129,6 @@ class TruckCurving:
         self.size = 2 * (2 + self.n_contact) + 3
         self._scales = self._variable_scales()
         per = 2 + self.n_contact
-        self._steps = FD_STEP * self._scales[:per]
         load, b = self.contact.load_scale, spec.truck.half_wheelbase
         rows = np.ones(self.size)
         rows[[0, per, 2 * per, 2 * per + 2]] = 1 / load
@@ -212,12 +208,12 @@ class TruckCurving:
     def residual_and_jacobian(self, x: np.ndarray, curvature: float
                               ) -> tuple[np.ndarray, np.ndarray]:
         """Residuals and their Jacobian over ``x``: the suspension part exactly (the
-        stiffness matrix, the primary springs' slopes, the breakaway slope), each wheelset's
-        contact block by forward differences inside one compiled call
+        stiffness matrix, the primary springs' slopes, the breakaway slope) and each
+        wheelset's contact block, in one compiled call per wheelset
         (:func:`solver.curving.wheelset.jacobian`)."""
         z = x * self._scales
         per = 2 + self.n_contact
-        blocks = [jacobian(self.contact, w[0], w[1], w[2:], curvature, self._steps)
+        blocks = [jacobian(self.contact, w[0], w[1], w[2:], curvature)
                   for w in self._split(z)[:2]]
         residual, _, _, q = self._assemble(z, curvature, [out for out, _ in blocks])
         jac = np.zeros((self.size, self.size))

@@ -38,7 +38,8 @@ from solver.curving.contact import (
     _patches,
     wheelset_contact,
 )
-from solver.curving.smoothing import smooth_clip
+from solver.curving.smoothing import smooth_clip, smooth_clip_slope
+from solver.curving.tangents import patch_tangents
 
 EXCURSION_REFERENCE = 1e-3
 """Length that scales the contact-mode condition (m): 1 mm."""
@@ -139,13 +140,14 @@ def outputs(model: WheelsetContactModel, lateral: float, yaw: float, unknowns: n
 
 
 def jacobian(model: WheelsetContactModel, lateral: float, yaw: float, unknowns: np.ndarray,
-             curvature: float, steps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`outputs` and its Jacobian over (y, ψ, unknowns) by forward differences of
-    ``steps`` inside one compiled call (the contact block of the truck's Newton solve)."""
+             curvature: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`outputs` and its exact Jacobian over (y, ψ, unknowns) in one compiled call
+    (the contact block of the truck's Newton solve; derivatives from
+    :mod:`solver.curving.tangents`)."""
     n = 2 + unknowns.size
     out, jac = np.empty(n), np.empty((n, n))
     # numba's Dispatcher.__call__ is seen by mypy without its *args
-    _jacobian(*model.kernel, float(lateral), float(yaw), unknowns, curvature, steps, out, jac)  # type: ignore[call-arg]
+    _jacobian(*model.kernel, float(lateral), float(yaw), unknowns, curvature, out, jac)  # type: ignore[call-arg]
     return out, jac
 
 
@@ -158,11 +160,7 @@ def _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12,
              nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
              scale, lateral, yaw, unknowns, curvature, out, patches, axle):
     flexible = unknowns.size > 5
-    excursions, loads = np.empty(2), np.empty((2, 2))
-    for s in range(2):
-        excursions[s] = lateral - (unknowns[5 + s] if flexible else 0.0)
-        loads[s, 0] = unknowns[s] * (1.0 - unknowns[2 + s])
-        loads[s, 1] = unknowns[s] * unknowns[2 + s]
+    excursions, loads = _kernel_inputs(lateral, unknowns)
     _patches(y, lateral_position, rolling_radius, contact_angle, roll, excursions, lateral,
              yaw, unknowns[4], curvature, r0, loads, f11, f12, f22, f33, nominal_load,
              friction, patches, axle)
@@ -193,26 +191,84 @@ def _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12,
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
+def _kernel_inputs(lateral, unknowns):  # type: ignore[no-untyped-def]
+    """Wheel/rail excursion of each wheel and the (2, 2) patch loads N·(1-λ), N·λ."""
+    flexible = unknowns.size > 5
+    excursions, loads = np.empty(2), np.empty((2, 2))
+    for s in range(2):
+        excursions[s] = lateral - (unknowns[5 + s] if flexible else 0.0)
+        loads[s, 0] = unknowns[s] * (1.0 - unknowns[2 + s])
+        loads[s, 1] = unknowns[s] * unknowns[2 + s]
+    return excursions, loads
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
+def _input_tangents(unknowns, n):  # type: ignore[no-untyped-def]
+    """Derivatives of the kernel inputs over v = (y, ψ, N_L, N_R, λ_L, λ_R, β[, u_L, u_R]):
+    excursions (2, n), lateral, yaw, spin (n,), patch loads (2, 2, n)."""
+    d_excursions, d_loads = np.zeros((2, n)), np.zeros((2, 2, n))
+    d_lateral, d_yaw, d_spin = np.zeros(n), np.zeros(n), np.zeros(n)
+    d_lateral[0], d_yaw[1], d_spin[6] = 1.0, 1.0, 1.0
+    for s in range(2):
+        d_excursions[s, 0] = 1.0
+        if n > 7:
+            d_excursions[s, 7 + s] = -1.0
+        load, share = unknowns[s], unknowns[2 + s]
+        d_loads[s, 0, 2 + s], d_loads[s, 0, 4 + s] = 1.0 - share, -load
+        d_loads[s, 1, 2 + s], d_loads[s, 1, 4 + s] = share, load
+    return d_excursions, d_lateral, d_yaw, d_spin, d_loads
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
 def _jacobian(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,  # type: ignore[no-untyped-def]
               nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
-              scale, lateral, yaw, unknowns, curvature, steps, out, jac):
+              scale, lateral, yaw, unknowns, curvature, out, jac):
+    """:func:`_outputs` and d(out)/dv, v = (y, ψ, unknowns), the rows differentiated as
+    :func:`_outputs` builds them from the patch tangents."""
+    n = out.size
     patches, axle = np.empty((2, 2, FIELDS)), np.empty(3)
-    shifted, trial = unknowns.copy(), np.empty(out.size)
-    args = (y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,
-            nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch, scale)
-    _outputs(*args, lateral, yaw, unknowns, curvature, out, patches, axle)
-    for j in range(out.size):
-        h = steps[j]
-        if j == 0:
-            _outputs(*args, lateral + h, yaw, unknowns, curvature, trial, patches, axle)
-        elif j == 1:
-            _outputs(*args, lateral, yaw + h, unknowns, curvature, trial, patches, axle)
-        else:
-            shifted[j - 2] += h
-            _outputs(*args, lateral, yaw, shifted, curvature, trial, patches, axle)
-            shifted[j - 2] = unknowns[j - 2]
-        for i in range(out.size):
-            jac[i, j] = (trial[i] - out[i]) / h
+    _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,
+             nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
+             scale, lateral, yaw, unknowns, curvature, out, patches, axle)
+    excursions, _ = _kernel_inputs(lateral, unknowns)
+    d_excursions, d_lateral, d_yaw, d_spin, d_loads = _input_tangents(unknowns, n)
+    d_force, d_moment, d_axle = np.empty((2, 2, 3, n)), np.empty((2, 2, 3, n)), np.empty((3, n))
+    patch_tangents(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22,
+                   f33, nominal_load, friction, r0, excursions, lateral, yaw, unknowns[4],
+                   curvature, patches, axle, d_excursions, d_lateral, d_yaw, d_spin, d_loads,
+                   d_force, d_moment, d_axle)
+    moment = np.zeros(3)
+    for s in range(2):
+        for r in range(2):
+            moment += patches[s, r, _MOMENT:_MOMENT + 3]
+    jac[:, :] = 0.0
+    for k in range(n):
+        for c in range(3):
+            jac[4, k] += d_axle[c, k] * moment[c] / (scale * r0)
+        for s in range(2):
+            for r in range(2):
+                jac[0, k] += d_force[s, r, 1, k]
+                jac[1, k] += d_moment[s, r, 2, k]
+                jac[2 + s, k] += d_force[s, r, 2, k] / scale
+                for c in range(3):
+                    jac[4, k] += axle[c] * d_moment[s, r, c, k] / (scale * r0)
+                if n > 7:
+                    jac[7 + s, k] += d_force[s, r, 1, k] / scale
+    for s in range(2):
+        jac[5 + s, 4 + s] = 1.0
+        if not np.isnan(switch):
+            towards_flange = excursions[s] if s == 0 else -excursions[s]
+            margin = (switch - towards_flange) / EXCURSION_REFERENCE
+            slope = smooth_clip_slope(unknowns[2 + s] - margin, 0.0, 1.0, MODE_SMOOTHING)
+            # out = λ - Π(λ - margin), d margin = -d(towards flange)/ℓ_ref
+            direction = 1.0 if s == 0 else -1.0
+            for k in range(n):
+                d_margin = -direction * d_excursions[s, k] / EXCURSION_REFERENCE
+                jac[5 + s, k] -= slope * ((1.0 if k == 4 + s else 0.0) - d_margin)
+        if n > 7:
+            jac[7 + s, 7 + s] += rail_stiffness / scale
 
 
 def initial_unknowns(model: WheelsetContactModel) -> np.ndarray:

@@ -5,7 +5,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from solver.creep.heuristic import creep_forces, saturation_coefficient
+from solver.creep.heuristic import (
+    creep_forces,
+    saturation,
+    saturation_coefficient,
+    saturation_slope,
+)
 
 
 @pytest.mark.parametrize(
@@ -50,3 +55,11 @@ def test_unloaded_patch_transmits_nothing():
 def test_negative_beta_rejected():
     with pytest.raises(ValueError):
         saturation_coefficient(-1.0)
+
+
+@pytest.mark.parametrize("beta", [0.0, 0.7, 2.9, 3.1, 8.0])
+def test_saturation_slope_is_the_derivative_of_g_11(beta):
+    h = 1e-6
+    low = max(beta - h, 0.0)
+    central = (saturation(beta + h) - saturation(low)) / (beta + h - low)
+    assert saturation_slope(beta) == pytest.approx(central, rel=1e-6)
