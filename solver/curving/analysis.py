@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 from typing import cast
 
 import numpy as np
@@ -27,7 +27,7 @@ from solver.curving.truck import (
 )
 from solver.curving.wheelset import WheelsetContactModel, WheelsetState
 from solver.spec import SpecError, VehicleSpec
-from solver.spec.vehicle import GRAVITY
+from solver.spec.vehicle import GRAVITY, WheelRail
 
 COUPLER_REACH = 1.25
 """Default coupler distance from the carbody centre in units of l_s (truck centres at ±l_s;
@@ -98,22 +98,57 @@ def wheel_loads(spec: VehicleSpec, condition: Curve) -> np.ndarray:
     return loads
 
 
+@dataclass(frozen=True)
+class ContactGeometry:
+    """What the wheelset contact model takes from ``wheel_rail`` alone (built once per
+    wheel_rail and reused while it stays the same): the constraint table, the creep
+    coefficients over its y grid, the kernel's arrays and the flange clearance y_sw."""
+
+    wheel_rail: WheelRail
+    table: ConstraintTable
+    coefficients: CreepCoefficientSet
+    arrays: ContactArrays
+    switch_excursion: float | None
+
+    @classmethod
+    def of(cls, spec: VehicleSpec) -> ContactGeometry:
+        table = spec.wheel_rail.constraint_table()
+        return cls(spec.wheel_rail, table, creep_coefficient_set(spec, table),
+                   ContactArrays.of(table), table.flange_contact_displacement())
+
+
 def contact_model(spec: VehicleSpec, condition: Curve | None = None,
-                  drive_torque: float = 0.0) -> WheelsetContactModel:
+                  drive_torque: float = 0.0,
+                  geometry: ContactGeometry | None = None) -> WheelsetContactModel:
     """Wheelset contact model from the spec's geometry (profiles or contact table), creep
-    coefficients and loads."""
+    coefficients and loads; ``geometry`` is reused if it was built for the same
+    ``wheel_rail``."""
     wr = spec.wheel_rail
-    table = wr.constraint_table()
-    coefficients = creep_coefficient_set(spec, table)
+    if geometry is None or geometry.wheel_rail != wr:
+        geometry = ContactGeometry.of(spec)
     return WheelsetContactModel(
-        table=table, coefficients=coefficients, friction=wr.friction_coefficient,
+        table=geometry.table, coefficients=geometry.coefficients,
+        friction=wr.friction_coefficient,
         wheel_loads=np.full(2, spec.axle_load / 2) if condition is None
         else wheel_loads(spec, condition),
         drive_torque=drive_torque,
         rail_stiffness=wr.rail_lateral_stiffness,
-        switch_excursion=table.flange_contact_displacement(),
-        arrays=ContactArrays.of(table),
+        switch_excursion=geometry.switch_excursion,
+        arrays=geometry.arrays,
     )
+
+
+@dataclass
+class Sweep:
+    """What consecutive analyses along a study axis share (issue 10): the contact geometry
+    while ``wheel_rail`` stays the same, and each truck's last equilibrium, from which the
+    next point's Newton solve starts (:meth:`TruckCurving.solve` ``start``; the
+    continuation from tangent track runs only if that fails). Where the equilibrium is not
+    unique (a fold), a warm start stays on the branch of the previous point."""
+
+    geometry: ContactGeometry | None = None
+    starts: dict[int, np.ndarray] = field(default_factory=dict)
+    """Scaled unknowns of the last equilibrium per truck sign (+1 front, -1 rear)."""
 
 
 def analyze(spec: VehicleSpec, *, degree_of_curve: float | None = None,
@@ -122,7 +157,7 @@ def analyze(spec: VehicleSpec, *, degree_of_curve: float | None = None,
             drive_torque: float = 0.0, carbody_lateral_force: float = 0.0,
             buff_force: float = 0.0, coupler_distance: float | None = None,
             misalignment: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
-            coupled: bool = False) -> CurvingResult:
+            coupled: bool = False, sweep: Sweep | None = None) -> CurvingResult:
     """Front and rear truck equilibrium on a curve (half-carbody models, App. H.1.1).
 
     Give the curve by ``degree_of_curve`` (degrees) or ``radius`` (m), and the running
@@ -135,20 +170,26 @@ def analyze(spec: VehicleSpec, *, degree_of_curve: float | None = None,
     angles, identical neighbours). ``misalignment`` =
     (y1m m, ψ1m rad, y2m m, ψ2m rad) offsets the wheelsets of both trucks (Fig. H.8).
     ``coupled`` iterates the front/rear coupling through the carbody (H-1..H-3) instead of
-    the decoupled half-carbody solution. Raises
-    :class:`solver.curving.truck.CurvingConvergenceError` if no equilibrium is found.
+    the decoupled half-carbody solution. ``sweep`` carries the contact geometry and the
+    last equilibria from one point of a study to the next (:class:`Sweep`; it is updated).
+    Raises :class:`solver.curving.truck.CurvingConvergenceError` if no equilibrium is found.
     """
     condition = curve(degree_of_curve=degree_of_curve, radius=radius,
                       superelevation=superelevation, cant_deficiency=cant_deficiency,
                       speed=speed)
-    model = contact_model(spec, condition, drive_torque)
+    sweep = Sweep() if sweep is None else sweep
+    if sweep.geometry is None or sweep.geometry.wheel_rail != spec.wheel_rail:
+        sweep.geometry = ContactGeometry.of(spec)
+    model = contact_model(spec, condition, drive_torque, sweep.geometry)
     reach = (COUPLER_REACH * spec.carbody.truck_center_half_distance
              if coupler_distance is None else coupler_distance)
     coupler = buff_force * reach * condition.curvature
     inputs = TruckInputs(misalignment=cast("tuple[float, float, float, float]",
                                            tuple(misalignment)),
                          carbody_lateral_force=carbody_lateral_force + coupler)
-    states = (_coupled_states if coupled else _decoupled_states)(spec, condition, model, inputs)
+    states = (_coupled_states if coupled else _decoupled_states)(spec, condition, model, inputs,
+                                                                 sweep.starts)
+    sweep.starts.update({1: states[0].unknowns, -1: states[1].unknowns})
     trucks = [_truck_result(spec, condition, position, state, model.drive_torque)
               for position, state in zip(("front", "rear"), states)]
     return CurvingResult(
@@ -160,13 +201,14 @@ def analyze(spec: VehicleSpec, *, degree_of_curve: float | None = None,
 
 
 def _decoupled_states(spec: VehicleSpec, condition: Curve, model: WheelsetContactModel,
-                      inputs: TruckInputs) -> list[TruckState]:
-    return [TruckCurving(spec, condition, sign, model, inputs).solve() for sign in (1, -1)]
+                      inputs: TruckInputs, starts: dict[int, np.ndarray]) -> list[TruckState]:
+    return [TruckCurving(spec, condition, sign, model, inputs).solve(start=starts.get(sign))
+            for sign in (1, -1)]
 
 
 def _coupled_states(spec: VehicleSpec, condition: Curve, model: WheelsetContactModel,
-                    inputs: TruckInputs, tolerance: float = 1e-7,
-                    max_iterations: int = 30) -> list[TruckState]:
+                    inputs: TruckInputs, starts: dict[int, np.ndarray],
+                    tolerance: float = 1e-7, max_iterations: int = 30) -> list[TruckState]:
     """Front/rear coupling through the rigid carbody (H-1..H-3), by fixed-point iteration.
 
     The carbody yaw beyond the chord is ψc = (y_cs1 - y_cs2)/(2 l_s) (H-1), and carbody yaw
@@ -179,7 +221,8 @@ def _coupled_states(spec: VehicleSpec, condition: Curve, model: WheelsetContactM
         states = [
             TruckCurving(spec, condition, sign, model, replace(
                 inputs, carbody_yaw=yaw,
-                carbody_lateral_force=inputs.carbody_lateral_force + sign * force)).solve()
+                carbody_lateral_force=inputs.carbody_lateral_force + sign * force)
+            ).solve(start=starts.get(sign))
             for sign in (1, -1)
         ]
         new_yaw = (states[0].carbody_lateral - states[1].carbody_lateral) / (2 * ls)

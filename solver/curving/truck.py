@@ -51,7 +51,7 @@ BREAKAWAY_SMOOTHING = 1e-3
 """Relative width of the rounded corner of the breakaway characteristic (Fig. H.7)."""
 LENGTH_SCALE = 1e-3
 ANGLE_SCALE = 1e-3
-NEWTON_TOLERANCE = 1e-8
+NEWTON_TOLERANCE = 1e-10
 """Largest scaled residual of a converged equilibrium."""
 LATERAL_STEP = 8.0
 """Largest Newton step of a lateral displacement, in units of LENGTH_SCALE (8 mm, about a
@@ -109,6 +109,7 @@ class TruckState:
     suspension_forces: np.ndarray  # generalized forces on COORDINATES[:7]
     residual: float
     continuation_steps: int
+    unknowns: np.ndarray  # the scaled unknowns x of the solver (a warm start's ``start``)
 
 
 class TruckCurving:
@@ -118,31 +119,42 @@ class TruckCurving:
                  contact: WheelsetContactModel, inputs: TruckInputs = TruckInputs()):
         self.spec, self.curve, self.sign, self.contact = spec, curve, sign, contact
         self.inputs = inputs
-        self._rest = np.array([*inputs.misalignment, 0.0, 0.0, 0.0, 0.0])
-        self._chord_per_curvature = sign * spec.carbody.truck_center_half_distance
         body, weight = spec.carbody, GRAVITY * curve.cant_deficiency
         self._unbalanced = weight * np.array(
             [spec.wheelset.mass, spec.truck.mass, 0.5 * (body.mass + body.payload_mass)])
         """Cant-deficiency forces m·g·φ_d on a wheelset, the truck and the half carbody."""
         self.stiffness = suspension_stiffness(spec, sign)
         self.n_contact = contact.unknowns
-        self.size = 2 * (2 + self.n_contact) + 3
-        self._scales = self._variable_scales()
         per = 2 + self.n_contact
+        self.size = 2 * per + 3
+        self._scales = self._variable_scales()
         load, b = self.contact.load_scale, spec.truck.half_wheelbase
         rows = np.ones(self.size)
         rows[[0, per, 2 * per, 2 * per + 2]] = 1 / load
         rows[[1, per + 1, 2 * per + 1]] = 1 / (load * b)
         self._row_scales = rows
-        self._laterals = np.array([0, per, 2 * per, 2 * per + 2])
-        """Positions of the lateral displacements (wheelsets, truck, carbody) in x."""
-        suspended = np.array([0, 1, per, per + 1, 2 * per, 2 * per + 1, 2 * per + 2])
-        self._suspension_block = np.ix_(suspended, suspended)
-        """Rows and columns of the unknowns that COORDINATES[:7] are (y, ψ of both
-        wheelsets, truck y and ψ, carbody y)."""
-        """Positions of the lateral displacements (wheelsets, truck, carbody) in x."""
         """Scaling of each equation: forces by the wheel load, moments by load × b, the
         wheelsets' own residuals are scaled already."""
+        self._jacobian_scales = rows[:, None] * self._scales[None, :]
+        self._laterals = np.array([0, per, 2 * per, 2 * per + 2])
+        """Positions of the lateral displacements (wheelsets, truck, carbody) in x."""
+        self._suspended = np.array([0, 1, per, per + 1, 2 * per, 2 * per + 1, 2 * per + 2])
+        self._suspension_block = np.ix_(self._suspended, self._suspended)
+        """Rows and columns of the unknowns that COORDINATES[:7] are (y, ψ of both
+        wheelsets, truck y and ψ, carbody y)."""
+        self._curvature_q = np.array([0.0, -b, 0.0, b, 0.0, 0.0, 0.0,
+                                      sign * body.truck_center_half_distance])
+        self._offset_q = -np.array([*inputs.misalignment, 0.0, 0.0, 0.0, -inputs.carbody_yaw])
+        """q = z[suspended] (+ the chord yaw) + κ·_curvature_q + _offset_q: the local track
+        tangent at each wheelset turned by ∓b/R, the carbody chord by s·l_s/R, minus the
+        misalignments."""
+        self._external = np.array([self._unbalanced[0], 0.0, self._unbalanced[0], 0.0,
+                                   self._unbalanced[1], 0.0,
+                                   self._unbalanced[2] + inputs.carbody_lateral_force])
+        """External forces on the suspended equations (the secondary torque added per call)."""
+        sec = spec.secondary
+        self._yaw_stiffness, self._breakaway_torque = sec.yaw_stiffness, sec.yaw_breakaway_torque
+        self._breakaway_width = BREAKAWAY_SMOOTHING * max(sec.yaw_breakaway_torque, 1.0)
         p = spec.primary
         self._linear_primary = None
         if p.lateral_breakpoints is None and p.longitudinal_breakpoint is None:
@@ -159,51 +171,44 @@ class TruckCurving:
         per = 2 + self.n_contact
         return z[:per], z[per:2 * per], z[2 * per:]
 
-    def _coordinates(self, z: np.ndarray, curvature: float) -> tuple[np.ndarray, float]:
-        """Suspension coordinates q (COORDINATES, minus the misalignments) and the chord yaw."""
-        w1, w2, (yt, psit, ycs) = self._split(z)
-        b = self.spec.truck.half_wheelbase
-        chord_yaw = self._chord_per_curvature * curvature + self.inputs.carbody_yaw
-        q = np.array([w1[0], w1[1] - b * curvature, w2[0], w2[1] + b * curvature,
-                      yt, psit, ycs, chord_yaw]) - self._rest
-        return q, chord_yaw
+    def _coordinates(self, z: np.ndarray, curvature: float) -> np.ndarray:
+        """Suspension coordinates q (COORDINATES, minus the misalignments); q[7] is the
+        carbody chord yaw."""
+        q = np.zeros(len(COORDINATES))
+        q[:7] = z[self._suspended]
+        q += curvature * self._curvature_q + self._offset_q
+        return q
 
-    def _breakaway(self, psit: float, chord_yaw: float) -> tuple[float, float]:
-        """Secondary yaw torque on the truck (Fig. H.7, rounded corners) and d/dψ_T."""
-        sec = self.spec.secondary
-        limit = sec.yaw_breakaway_torque
-        width = BREAKAWAY_SMOOTHING * max(sec.yaw_breakaway_torque, 1.0)
-        v = sec.yaw_stiffness * (psit - chord_yaw)
-        return (-float(smooth_clip(v, -limit, limit, width)),
-                -sec.yaw_stiffness * float(smooth_clip_slope(v, -limit, limit, width)))
+    def _breakaway(self, relative_yaw: float, slope: bool = False) -> float:
+        """Secondary yaw torque on the truck (Fig. H.7, rounded corners) at the truck yaw
+        relative to the carbody chord, or with ``slope`` its derivative d/dψ_T."""
+        stiffness, limit = self._yaw_stiffness, self._breakaway_torque
+        v, width = stiffness * relative_yaw, self._breakaway_width
+        if slope:
+            return -stiffness * float(smooth_clip_slope(v, -limit, limit, width))
+        return -float(smooth_clip(v, -limit, limit, width))
 
-    def _assemble(self, z: np.ndarray, curvature: float, contact: list[np.ndarray]
-                  ) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
-        """Scaled residuals from the wheelsets' ``outputs`` ([F_y, M_z, own...] each);
-        also the generalized suspension forces, the secondary torque and q."""
-        q, chord_yaw = self._coordinates(z, curvature)
+    def _assemble(self, q: np.ndarray, contact: list[np.ndarray]
+                  ) -> tuple[np.ndarray, np.ndarray, float]:
+        """Scaled residuals from the wheelsets' ``outputs`` ([F_y, M_z, own...] each) at
+        suspension coordinates q; also the generalized suspension forces and the secondary
+        torque."""
         primary = (self._primary_forces(q) if self._linear_primary is None
                    else self._linear_primary @ q)
         generalized = primary - self.stiffness @ q
-        torque, _ = self._breakaway(z[-2], chord_yaw)
-        unbalanced, load = self._unbalanced, self.contact.load_scale
-        b = self.spec.truck.half_wheelbase
-        out = []
-        for index, w in enumerate(contact):
-            lateral = generalized[2 * index] + w[0] + unbalanced[0]
-            yaw = generalized[2 * index + 1] + w[1]
-            out.append(np.concatenate([[lateral / load, yaw / (load * b)], w[2:]]))
-        out.append(np.array([(generalized[4] + unbalanced[1]) / load,
-                             (generalized[5] + torque) / (load * b),
-                             (generalized[6] + unbalanced[2] + self.inputs.carbody_lateral_force)
-                             / load]))
-        return np.concatenate(out), generalized, torque, q
+        torque = self._breakaway(q[5] - q[7])
+        per = 2 + self.n_contact
+        residual = np.zeros(self.size)
+        residual[:per], residual[per:2 * per] = contact
+        residual[self._suspended] += generalized[:7] + self._external
+        residual[2 * per + 1] += torque
+        return residual * self._row_scales, generalized, torque
 
     def residual(self, x: np.ndarray, curvature: float) -> np.ndarray:
         """Scaled residuals of all equations at scaled unknowns ``x``."""
         z = x * self._scales
         contact = [outputs(self.contact, w[0], w[1], w[2:], curvature) for w in self._split(z)[:2]]
-        return self._assemble(z, curvature, contact)[0]
+        return self._assemble(self._coordinates(z, curvature), contact)[0]
 
     def residual_and_jacobian(self, x: np.ndarray, curvature: float
                               ) -> tuple[np.ndarray, np.ndarray]:
@@ -213,16 +218,15 @@ class TruckCurving:
         (:func:`solver.curving.wheelset.jacobian`)."""
         z = x * self._scales
         per = 2 + self.n_contact
-        blocks = [jacobian(self.contact, w[0], w[1], w[2:], curvature)
-                  for w in self._split(z)[:2]]
-        residual, _, _, q = self._assemble(z, curvature, [out for out, _ in blocks])
+        (out1, block1), (out2, block2) = [jacobian(self.contact, w[0], w[1], w[2:], curvature)
+                                          for w in self._split(z)[:2]]
+        q = self._coordinates(z, curvature)
+        residual = self._assemble(q, [out1, out2])[0]
         jac = np.zeros((self.size, self.size))
-        for index, (_, block) in enumerate(blocks):
-            jac[index * per:(index + 1) * per, index * per:(index + 1) * per] = block
+        jac[:per, :per], jac[per:2 * per, per:2 * per] = block1, block2
         jac[self._suspension_block] += (self._primary_slopes(q) - self.stiffness)[:7, :7]
-        jac[2 * per + 1, 2 * per + 1] += self._breakaway(
-            z[-2], self._coordinates(z, curvature)[1])[1]
-        return residual, jac * self._row_scales[:, None] * self._scales[None, :]
+        jac[2 * per + 1, 2 * per + 1] += self._breakaway(q[5] - q[7], slope=True)
+        return residual, jac * self._jacobian_scales
 
     def state(self, x: np.ndarray, curvature: float) -> TruckState:
         """The truck's state (wheelset contact states for the results) at ``x``."""
@@ -230,9 +234,9 @@ class TruckCurving:
         w1, w2, (yt, psit, ycs) = self._split(z)
         states = [evaluate(self.contact, w[0], w[1], w[2:], curvature)[0] for w in (w1, w2)]
         contact = [outputs(self.contact, w[0], w[1], w[2:], curvature) for w in (w1, w2)]
-        residual, generalized, torque, _ = self._assemble(z, curvature, contact)
+        residual, generalized, torque = self._assemble(self._coordinates(z, curvature), contact)
         return TruckState((states[0], states[1]), yt, psit, ycs, torque, generalized[:7],
-                          float(np.max(np.abs(residual))), 0)
+                          float(np.abs(residual).max()), 0, x.copy())
 
     def _primary_forces(self, q: np.ndarray) -> np.ndarray:
         """Generalized forces of the primary springs, two axleboxes per wheelset (H.1.2)."""
@@ -277,7 +281,7 @@ class TruckCurving:
         best = (x_new, worst)
         for method in ("hybr", "lm"):
             solution = root(fun, x, jac=True, method=method, options={"xtol": 1e-12})
-            worst = float(np.max(np.abs(solution.fun)))
+            worst = float(np.abs(solution.fun).max())
             best = min(best, (solution.x, worst), key=lambda pair: pair[1])
             if worst < NEWTON_TOLERANCE:
                 break
@@ -289,13 +293,13 @@ class TruckCurving:
         norm = float(residual @ residual)
         trial_jac: np.ndarray | None
         for _ in range(max_iterations):
-            if np.max(np.abs(residual)) < NEWTON_TOLERANCE:
+            if np.abs(residual).max() < NEWTON_TOLERANCE:
                 break
             try:
                 step = np.linalg.solve(jac, -residual)
             except np.linalg.LinAlgError:
                 break
-            lateral = float(np.max(np.abs(step[self._laterals])))
+            lateral = float(np.abs(step[self._laterals]).max())
             if lateral > LATERAL_STEP:
                 step *= LATERAL_STEP / lateral
             trial = x + step
@@ -304,14 +308,14 @@ class TruckCurving:
             while not _decreases(trial_residual, norm, fraction):
                 fraction /= 2
                 if fraction < 1e-3:
-                    return x, float(np.max(np.abs(residual)))
+                    return x, float(np.abs(residual).max())
                 trial = x + fraction * step
                 trial_residual, trial_jac = self.residual(trial, curvature), None
             x, residual = trial, trial_residual
             jac = (trial_jac if trial_jac is not None
                    else self.residual_and_jacobian(x, curvature)[1])
             norm = float(residual @ residual)
-        return x, float(np.max(np.abs(residual)))
+        return x, float(np.abs(residual).max())
 
     def _jump(self, x: np.ndarray, target: float, tolerance: float, reached: float,
               steps: int) -> tuple[np.ndarray, int]:
@@ -337,14 +341,22 @@ class TruckCurving:
         result: np.ndarray = z / self._scales
         return result
 
-    def solve(self, tolerance: float = 1e-8, first_step: float = 3e-3,
-              smallest_fraction: float = 1 / 256) -> TruckState:
+    def solve(self, tolerance: float = NEWTON_TOLERANCE, first_step: float = 3e-3,
+              smallest_fraction: float = 1 / 256, start: np.ndarray | None = None
+              ) -> TruckState:
         """Continuation in curvature from tangent track: steps of at most ``first_step``
         (1/m, about a 5° curve) that grow by half after a success and halve after a
         failure. If the path ends (a fold: the equilibrium jumps to another branch), the
         full curvature is tried directly from the last equilibrium and from a flanging
-        guess before giving up."""
+        guess before giving up. ``start`` (the scaled unknowns of a neighbouring
+        equilibrium, :attr:`TruckState.unknowns`): Newton's method at the full curvature
+        from there first (a warm start along a study axis); the continuation runs only if
+        that does not converge."""
         target = self.curve.curvature
+        if start is not None and start.shape == (self.size,):
+            solution, worst = self._newton(start, target)
+            if worst < tolerance:
+                return self._checked(solution, target, 1)
         x, reached, steps = self.initial_guess(), 0.0, 0
         step = min(target, first_step)
         while reached < target * (1 - 1e-12):
@@ -358,7 +370,10 @@ class TruckCurving:
             if step < smallest_fraction * target:
                 x, steps = self._jump(x, target, tolerance, reached, steps)
                 break
-        state = self.state(x, target)
+        return self._checked(x, target, steps)
+
+    def _checked(self, x: np.ndarray, curvature: float, steps: int) -> TruckState:
+        state = self.state(x, curvature)
         if state.residual > 1e-6:
             raise CurvingConvergenceError("equilibrium residual too large", state.residual)
         return replace(state, continuation_steps=steps)

@@ -4,7 +4,8 @@
   (``solver.stability.critical_speeds``).
 * ``curving``: flanging-wheel and total work, lead-wheelset angle of attack, flanging
   wheel's L/V and power of the front truck, and work and power of the rear truck
-  (``solver.curving.analyze``), per point.
+  (``solver.curving.analyze``), per point, each solve starting from the previous point's
+  equilibrium (a warm start along the study's axis).
 * ``tradeoff``: both of the above at every point (Chapter 5's work vs critical speed).
 * ``target``: the value of one spec field that gives the point's target critical speed
   (``solver.stability.solve_for_critical_speed``, how Tables 5.1 and 5.2 were made).
@@ -20,6 +21,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, cast
 
 from solver import curving, stability
+from solver.curving.analysis import Sweep
 from solver.curving.condition import CONDITION_AXES, CurveCondition
 from solver.options import LinearOptions, NonlinearOptions
 from solver.spec import SpecError, SpecModel, VehicleSpec
@@ -130,19 +132,22 @@ def _nonlinear(specs: dict[int, SpecModel], rows: list[dict[str, Any]],
 
 def _curving(specs: dict[int, SpecModel], rows: list[dict[str, Any]], curve: CurveCondition,
              progress: Progress) -> None:
+    """Points in order, each starting from the previous point's equilibrium and reusing its
+    contact geometry (:class:`solver.curving.analysis.Sweep`)."""
+    sweep = Sweep()
     for k, spec in specs.items():
         changes = {name.split(".", 1)[1]: value for name, value in rows[k]["point"].items()
                    if name in CURVE_FIELDS}
         # curving is the generic truck's model (VehicleSpec)
-        rows[k].update(_curving_outputs(cast(VehicleSpec, spec), curve, changes))
+        rows[k].update(_curving_outputs(cast(VehicleSpec, spec), curve, changes, sweep))
         progress(1)
 
 
 def _curving_outputs(spec: VehicleSpec, curve: CurveCondition,
-                     changes: dict[str, float]) -> dict[str, Any]:
+                     changes: dict[str, float], sweep: Sweep) -> dict[str, Any]:
     """The curving outputs of one point, or its error."""
     try:
-        result = curving.analyze(spec, **curve.at(changes).arguments())
+        result = curving.analyze(spec, **curve.at(changes).arguments(), sweep=sweep)
     except (curving.CurvingConvergenceError, SpecError, ValueError) as exc:
         return {"error": f"curving: {exc}"}
     front, rear = result.trucks
