@@ -10,15 +10,19 @@ import time
 from collections.abc import Callable
 
 
-def median_seconds(func: Callable[[], object], repeat: int = 20, warmup: int = 2) -> float:
-    """Median wall-clock time of ``func()`` over ``repeat`` calls after ``warmup`` calls, s."""
+def median_seconds(func: Callable[[], object], repeat: int = 20, warmup: int = 2,
+                   clock: Callable[[], float] = time.perf_counter) -> float:
+    """Median time of ``func()`` over ``repeat`` calls after ``warmup`` calls, s: wall-clock,
+    or with ``clock=time.process_time`` the CPU time of this process (on a shared machine a
+    call longer than the scheduler's time slice waits for the others' share of the cores,
+    which wall-clock time counts and CPU time does not)."""
     for _ in range(warmup):
         func()
     samples = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = clock()
         func()
-        samples.append(time.perf_counter() - start)
+        samples.append(clock() - start)
     return statistics.median(samples)
 
 
