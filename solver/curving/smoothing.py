@@ -19,6 +19,14 @@ def ramp(v, width: float):
 
 
 @njit(cache=True)
+def ramp_slope(v, width: float):
+    """d ramp / dv (0 ≤ · ≤ 1); a step at 0 for zero width."""
+    if width == 0.0:
+        return 1.0 if v > 0 else 0.0
+    return 0.5 * (1.0 + v / np.sqrt(v * v + width * width))
+
+
+@njit(cache=True)
 def smooth_clip(x, low: float, high: float, width: float):
     """Π_[low,high](x) with corners rounded over ``width``."""
     return low + ramp(x - low, width) - ramp(x - high, width)
@@ -27,6 +35,4 @@ def smooth_clip(x, low: float, high: float, width: float):
 @njit(cache=True)
 def smooth_clip_slope(x, low: float, high: float, width: float):
     """d smooth_clip / dx."""
-    def slope(v):
-        return 0.5 * (1.0 + v / np.sqrt(v * v + width * width))
-    return slope(x - low) - slope(x - high)
+    return ramp_slope(x - low, width) - ramp_slope(x - high, width)

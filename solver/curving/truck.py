@@ -27,16 +27,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import root
 
-from solver.curving.smoothing import smooth_clip, smooth_clip_slope
-from solver.curving.suspension import lateral_force, longitudinal_force
+from solver.curving.suspension import lateral_law, longitudinal_law
 from solver.curving.track import Curve
+from solver.curving.truck_kernel import newton, truck_jacobian, truck_residual
 from solver.curving.wheelset import (
     WheelsetContactModel,
     WheelsetState,
     evaluate,
     initial_unknowns,
-    jacobian,
-    outputs,
 )
 from solver.mechanics.assembly import SystemBuilder
 from solver.mechanics.truck import TruckCoordinates, add_suspension
@@ -132,34 +130,32 @@ class TruckCurving:
         rows = np.ones(self.size)
         rows[[0, per, 2 * per, 2 * per + 2]] = 1 / load
         rows[[1, per + 1, 2 * per + 1]] = 1 / (load * b)
-        self._row_scales = rows
-        """Scaling of each equation: forces by the wheel load, moments by load × b, the
-        wheelsets' own residuals are scaled already."""
-        self._jacobian_scales = rows[:, None] * self._scales[None, :]
+        """Scaling of each equation (rows): forces by the wheel load, moments by load × b,
+        the wheelsets' own residuals are scaled already."""
         self._laterals = np.array([0, per, 2 * per, 2 * per + 2])
         """Positions of the lateral displacements (wheelsets, truck, carbody) in x."""
-        self._suspended = np.array([0, 1, per, per + 1, 2 * per, 2 * per + 1, 2 * per + 2])
-        self._suspension_block = np.ix_(self._suspended, self._suspended)
-        """Rows and columns of the unknowns that COORDINATES[:7] are (y, ψ of both
+        suspended = np.array([0, 1, per, per + 1, 2 * per, 2 * per + 1, 2 * per + 2])
+        """Positions in x of the unknowns that COORDINATES[:7] are (y, ψ of both
         wheelsets, truck y and ψ, carbody y)."""
-        self._curvature_q = np.array([0.0, -b, 0.0, b, 0.0, 0.0, 0.0,
-                                      sign * body.truck_center_half_distance])
-        self._offset_q = -np.array([*inputs.misalignment, 0.0, 0.0, 0.0, -inputs.carbody_yaw])
-        """q = z[suspended] (+ the chord yaw) + κ·_curvature_q + _offset_q: the local track
+        curvature_q = np.array([0.0, -b, 0.0, b, 0.0, 0.0, 0.0,
+                                sign * body.truck_center_half_distance])
+        offset_q = -np.array([*inputs.misalignment, 0.0, 0.0, 0.0, -inputs.carbody_yaw])
+        """q = z[suspended] (+ the chord yaw) + κ·curvature_q + offset_q: the local track
         tangent at each wheelset turned by ∓b/R, the carbody chord by s·l_s/R, minus the
         misalignments."""
-        self._external = np.array([self._unbalanced[0], 0.0, self._unbalanced[0], 0.0,
-                                   self._unbalanced[1], 0.0,
-                                   self._unbalanced[2] + inputs.carbody_lateral_force])
-        """External forces on the suspended equations (the secondary torque added per call)."""
-        sec = spec.secondary
-        self._yaw_stiffness, self._breakaway_torque = sec.yaw_stiffness, sec.yaw_breakaway_torque
-        self._breakaway_width = BREAKAWAY_SMOOTHING * max(sec.yaw_breakaway_torque, 1.0)
-        p = spec.primary
-        self._linear_primary = None
-        if p.lateral_breakpoints is None and p.longitudinal_breakpoint is None:
-            self._linear_primary = np.column_stack(
-                [self._primary_forces(e) for e in np.eye(len(COORDINATES))])
+        external = np.array([self._unbalanced[0], 0.0, self._unbalanced[0], 0.0,
+                             self._unbalanced[1], 0.0,
+                             self._unbalanced[2] + inputs.carbody_lateral_force])
+        """External forces on the suspended equations."""
+        sec, lateral, longitudinal = (spec.secondary, lateral_law(spec.primary),
+                                      longitudinal_law(spec.primary))
+        self._truck = (
+            self._scales, rows, rows[:, None] * self._scales[None, :], suspended,
+            curvature_q, offset_q, external, self.stiffness, b, spec.primary.half_spacing,
+            lateral.rates, lateral.breakpoints, lateral.width, longitudinal.rates,
+            longitudinal.breakpoints, longitudinal.width, sec.yaw_stiffness,
+            sec.yaw_breakaway_torque, BREAKAWAY_SMOOTHING * max(sec.yaw_breakaway_torque, 1.0))
+        """The fixed data of the compiled equations (solver.curving.truck_kernel.TRUCK_FIELDS)."""
 
     def _variable_scales(self) -> np.ndarray:
         load = self.contact.wheel_loads.mean()
@@ -167,101 +163,41 @@ class TruckCurving:
         wheelset = [LENGTH_SCALE, ANGLE_SCALE, *contact]
         return np.array(wheelset * 2 + [LENGTH_SCALE, ANGLE_SCALE, LENGTH_SCALE])
 
-    def _split(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        per = 2 + self.n_contact
-        return z[:per], z[per:2 * per], z[2 * per:]
-
-    def _coordinates(self, z: np.ndarray, curvature: float) -> np.ndarray:
-        """Suspension coordinates q (COORDINATES, minus the misalignments); q[7] is the
-        carbody chord yaw."""
-        q = np.zeros(len(COORDINATES))
-        q[:7] = z[self._suspended]
-        q += curvature * self._curvature_q + self._offset_q
-        return q
-
-    def _breakaway(self, relative_yaw: float, slope: bool = False) -> float:
-        """Secondary yaw torque on the truck (Fig. H.7, rounded corners) at the truck yaw
-        relative to the carbody chord, or with ``slope`` its derivative d/dψ_T."""
-        stiffness, limit = self._yaw_stiffness, self._breakaway_torque
-        v, width = stiffness * relative_yaw, self._breakaway_width
-        if slope:
-            return -stiffness * float(smooth_clip_slope(v, -limit, limit, width))
-        return -float(smooth_clip(v, -limit, limit, width))
-
-    def _assemble(self, q: np.ndarray, contact: list[np.ndarray]
-                  ) -> tuple[np.ndarray, np.ndarray, float]:
-        """Scaled residuals from the wheelsets' ``outputs`` ([F_y, M_z, own...] each) at
-        suspension coordinates q; also the generalized suspension forces and the secondary
-        torque."""
-        primary = (self._primary_forces(q) if self._linear_primary is None
-                   else self._linear_primary @ q)
-        generalized = primary - self.stiffness @ q
-        torque = self._breakaway(q[5] - q[7])
-        per = 2 + self.n_contact
-        residual = np.zeros(self.size)
-        residual[:per], residual[per:2 * per] = contact
-        residual[self._suspended] += generalized[:7] + self._external
-        residual[2 * per + 1] += torque
-        return residual * self._row_scales, generalized, torque
+    def _equations(self, x: np.ndarray, curvature: float, with_jacobian: bool
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Scaled residuals, their Jacobian (if asked) and the suspension forces
+        (generalized on COORDINATES[:7], then the secondary torque), one compiled call."""
+        residual, suspension = np.empty(self.size), np.empty(8)
+        jac = np.empty((self.size, self.size))
+        x = np.ascontiguousarray(x, dtype=float)
+        if with_jacobian:
+            truck_jacobian(self.contact.kernel, self._truck, x, curvature, residual, jac,
+                           suspension)
+        else:
+            truck_residual(self.contact.kernel, self._truck, x, curvature, residual, suspension)
+        return residual, jac, suspension
 
     def residual(self, x: np.ndarray, curvature: float) -> np.ndarray:
         """Scaled residuals of all equations at scaled unknowns ``x``."""
-        z = x * self._scales
-        contact = [outputs(self.contact, w[0], w[1], w[2:], curvature) for w in self._split(z)[:2]]
-        return self._assemble(self._coordinates(z, curvature), contact)[0]
+        return self._equations(x, curvature, False)[0]
 
     def residual_and_jacobian(self, x: np.ndarray, curvature: float
                               ) -> tuple[np.ndarray, np.ndarray]:
-        """Residuals and their Jacobian over ``x``: the suspension part exactly (the
-        stiffness matrix, the primary springs' slopes, the breakaway slope) and each
-        wheelset's contact block, in one compiled call per wheelset
-        (:func:`solver.curving.wheelset.jacobian`)."""
-        z = x * self._scales
-        per = 2 + self.n_contact
-        (out1, block1), (out2, block2) = [jacobian(self.contact, w[0], w[1], w[2:], curvature)
-                                          for w in self._split(z)[:2]]
-        q = self._coordinates(z, curvature)
-        residual = self._assemble(q, [out1, out2])[0]
-        jac = np.zeros((self.size, self.size))
-        jac[:per, :per], jac[per:2 * per, per:2 * per] = block1, block2
-        jac[self._suspension_block] += (self._primary_slopes(q) - self.stiffness)[:7, :7]
-        jac[2 * per + 1, 2 * per + 1] += self._breakaway(q[5] - q[7], slope=True)
-        return residual, jac * self._jacobian_scales
+        """Residuals and their exact Jacobian over ``x`` (the suspension's stiffness
+        matrix, primary spring slopes and breakaway slope; each wheelset's contact block
+        from :func:`solver.curving.wheelset.jacobian`), one compiled call."""
+        residual, jac, _ = self._equations(x, curvature, True)
+        return residual, jac
 
     def state(self, x: np.ndarray, curvature: float) -> TruckState:
         """The truck's state (wheelset contact states for the results) at ``x``."""
         z = x * self._scales
-        w1, w2, (yt, psit, ycs) = self._split(z)
+        per = 2 + self.n_contact
+        w1, w2, (yt, psit, ycs) = z[:per], z[per:2 * per], z[2 * per:]
         states = [evaluate(self.contact, w[0], w[1], w[2:], curvature)[0] for w in (w1, w2)]
-        contact = [outputs(self.contact, w[0], w[1], w[2:], curvature) for w in (w1, w2)]
-        residual, generalized, torque = self._assemble(self._coordinates(z, curvature), contact)
-        return TruckState((states[0], states[1]), yt, psit, ycs, torque, generalized[:7],
-                          float(np.abs(residual).max()), 0, x.copy())
-
-    def _primary_forces(self, q: np.ndarray) -> np.ndarray:
-        """Generalized forces of the primary springs, two axleboxes per wheelset (H.1.2)."""
-        p, b = self.spec.primary, self.spec.truck.half_wheelbase
-        forces = np.zeros(len(COORDINATES))
-        for i, x in ((0, b), (2, -b)):
-            lateral = 2 * lateral_force(p, q[i] - (q[4] + x * q[5]))
-            forces[[i, 4, 5]] += (-lateral, lateral, x * lateral)
-            couple = 2 * p.half_spacing * longitudinal_force(p, p.half_spacing * (q[i + 1] - q[5]))
-            forces[[i + 1, 5]] += (-couple, couple)
-        return forces
-
-    def _primary_slopes(self, q: np.ndarray) -> np.ndarray:
-        """d(primary generalized forces)/dq: constant for linear springs (computed once),
-        by central differences of the rounded piecewise-linear springs otherwise."""
-        if self._linear_primary is not None:
-            return self._linear_primary
-        slopes = np.zeros((len(COORDINATES), len(COORDINATES)))
-        for j in range(6):
-            h = 1e-9
-            up, down = q.copy(), q.copy()
-            up[j] += h
-            down[j] -= h
-            slopes[:, j] = (self._primary_forces(up) - self._primary_forces(down)) / (2 * h)
-        return slopes
+        residual, _, suspension = self._equations(x, curvature, False)
+        return TruckState((states[0], states[1]), yt, psit, ycs, float(suspension[7]),
+                          suspension[:7].copy(), float(np.abs(residual).max()), 0, x.copy())
 
     def initial_guess(self) -> np.ndarray:
         wheelset = np.concatenate([[0.0, 0.0], initial_unknowns(self.contact)])
@@ -289,33 +225,13 @@ class TruckCurving:
 
     def _newton(self, x: np.ndarray, curvature: float, max_iterations: int = 30
                 ) -> tuple[np.ndarray, float]:
-        residual, jac = self.residual_and_jacobian(x, curvature)
-        norm = float(residual @ residual)
-        trial_jac: np.ndarray | None
-        for _ in range(max_iterations):
-            if np.abs(residual).max() < NEWTON_TOLERANCE:
-                break
-            try:
-                step = np.linalg.solve(jac, -residual)
-            except np.linalg.LinAlgError:
-                break
-            lateral = float(np.abs(step[self._laterals]).max())
-            if lateral > LATERAL_STEP:
-                step *= LATERAL_STEP / lateral
-            trial = x + step
-            trial_residual, trial_jac = self.residual_and_jacobian(trial, curvature)
-            fraction = 1.0
-            while not _decreases(trial_residual, norm, fraction):
-                fraction /= 2
-                if fraction < 1e-3:
-                    return x, float(np.abs(residual).max())
-                trial = x + fraction * step
-                trial_residual, trial_jac = self.residual(trial, curvature), None
-            x, residual = trial, trial_residual
-            jac = (trial_jac if trial_jac is not None
-                   else self.residual_and_jacobian(x, curvature)[1])
-            norm = float(residual @ residual)
-        return x, float(np.abs(residual).max())
+        """Newton's method with the lateral step cap and line search, compiled
+        (:func:`solver.curving.truck_kernel.newton`)."""
+        solution, worst = newton(self.contact.kernel, self._truck,
+                                 np.ascontiguousarray(x, dtype=float), curvature,
+                                 self._laterals, LATERAL_STEP, NEWTON_TOLERANCE,
+                                 max_iterations)
+        return solution, float(worst)
 
     def _jump(self, x: np.ndarray, target: float, tolerance: float, reached: float,
               steps: int) -> tuple[np.ndarray, int]:
@@ -378,8 +294,3 @@ class TruckCurving:
             raise CurvingConvergenceError("equilibrium residual too large", state.residual)
         return replace(state, continuation_steps=steps)
 
-
-def _decreases(residual: np.ndarray, norm: float, fraction: float) -> bool:
-    """Armijo condition of the Newton line search on the squared residual norm."""
-    trial = float(residual @ residual)
-    return bool(np.isfinite(trial) and trial < (1 - 1e-4 * fraction) * norm)

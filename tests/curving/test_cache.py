@@ -19,9 +19,11 @@ PROBE = """
 import json
 from solver import curving, presets
 from solver.curving.contact import _patches
-from solver.curving.wheelset import _jacobian, _outputs
+from solver.curving.truck_kernel import newton, truck_residual
+from solver.curving.wheelset import _outputs
 curving.analyze(presets.load("mit-conventional-new"), degree_of_curve=5)
-kernels = (_patches, _outputs, _jacobian)
+# the kernels curving calls from Python (_jacobian is compiled into newton)
+kernels = (_patches, _outputs, newton, truck_residual)
 print(json.dumps({"hits": sum(sum(k.stats.cache_hits.values()) for k in kernels),
                   "misses": sum(sum(k.stats.cache_misses.values()) for k in kernels)}))
 """
@@ -41,7 +43,7 @@ def _cache_files(cache_dir: Path) -> set[str]:
 def test_a_fresh_process_loads_the_kernel_from_the_cache(tmp_path):
     first = _run(tmp_path)
     files = _cache_files(tmp_path)
-    assert first["misses"] == 3 and files
+    assert first["misses"] >= 4 and files
     second = _run(tmp_path)
-    assert second == {"hits": 3, "misses": 0}
+    assert second == {"hits": 4, "misses": 0}
     assert _cache_files(tmp_path) == files

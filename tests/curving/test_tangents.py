@@ -14,6 +14,7 @@ import pytest
 from solver import presets
 from solver.curving.analysis import contact_model
 from solver.curving.track import curve
+from solver.curving.truck import TruckCurving, TruckInputs
 from solver.curving.wheelset import jacobian, outputs
 
 TOLERANCE = 1e-5
@@ -111,3 +112,30 @@ def test_unloaded_flange_patch_has_the_forward_difference_slope():
     model = _model(NEW)
     v = _point(model, 2.11e-3, (0.0, 0.0))
     _assert_matches(model, v, KAPPA, one_sided=True, loose_columns=(4, 5))
+
+
+def test_the_truck_jacobian_matches_differences_with_hardening_springs():
+    """The whole truck (solver.curving.truck_kernel): contact blocks, K, the primary
+    springs' slopes near their rounded corners, the breakaway slope, misalignment and
+    cant deficiency, at the solved equilibrium of a 10° curve moved off it a little."""
+    spec = presets.load(NEW).with_overrides({
+        "primary.lateral_breakpoints": ["0.2 mm", "0.3 mm"],
+        "primary.lateral_stiffnesses_beyond": ["1e7 N/m", "1e9 N/m"],
+        "primary.longitudinal_breakpoint": "0.1 mm",
+        "primary.longitudinal_stiffness_beyond": "3e7 N/m",
+    })
+    condition = curve(degree_of_curve=10, cant_deficiency=0.03)
+    truck = TruckCurving(spec, condition, -1, contact_model(spec, condition),
+                         TruckInputs(misalignment=(1e-4, 1e-3, -1e-4, 5e-4)))
+    x = truck.solve().unknowns + np.random.default_rng(3).normal(0.0, 0.05, truck.size)
+    _, exact = truck.residual_and_jacobian(x, condition.curvature)
+    reference = np.empty_like(exact)
+    for j in range(x.size):
+        up, down = x.copy(), x.copy()
+        up[j] += STEP
+        down[j] -= STEP
+        reference[:, j] = (truck.residual(up, condition.curvature)
+                           - truck.residual(down, condition.curvature)) / (2 * STEP)
+    largest = np.abs(reference).max(axis=1, keepdims=True)
+    error = np.abs(exact - reference)
+    np.testing.assert_array_less(error, np.broadcast_to(TOLERANCE * largest, error.shape))
