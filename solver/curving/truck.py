@@ -16,8 +16,9 @@ half carbody (B vector, eq. H-6). The wheel/rail forces come from
 ``solver.curving.wheelset``.
 The unknowns of both wheelsets and the truck are solved together by Newton's method with
 continuation in curvature from tangent track; the Jacobian is exact, the contact block's
-included (``solver.curving.tangents``), with MINPACK hybrj and Levenberg-Marquardt on the
-same Jacobian as fallbacks.
+included (``solver.curving.tangents``), and residual, Jacobian and iteration are compiled
+(``solver.curving.truck_kernel``), with MINPACK hybrj and Levenberg-Marquardt on the same
+Jacobian as fallbacks.
 """
 
 from __future__ import annotations
