@@ -293,6 +293,12 @@ def test_analysis_and_study_plots_are_served(live_server):
                60, "the study")
     plot = client.get(f"/studies/{study['id']}/plots/critical-speed.png")
     assert plot.status_code == 200 and plot.content.startswith(b"\x89PNG")
+    listed = client.get(f"/studies/{study['id']}/plots").json()
+    assert listed["kind"] == "stability"
+    assert [(p["name"], p["title"]) for p in listed["plots"]] == [
+        ("critical-speed", "Critical speed vs primary longitudinal stiffness k_px")]
+    assert client.get(listed["plots"][0]["url"]).content.startswith(b"\x89PNG")
+    _problem(client.get("/studies/st_0123456789abcdef012345/plots"), 404)
     _problem(client.get(f"/studies/{study['id']}/plots/tradeoff.png"), 409)
     _problem(client.get(f"/studies/{study['id']}/plots/nonsense.png"), 422)
 
@@ -382,3 +388,36 @@ def test_a_spec_naming_a_contact_table_file_on_the_server_is_refused(live_server
         "/analyses/curving", json={"spec": spec, "options": {"degree_of_curve": 5}}), 422)
     assert "cannot name a file on the server" in problem["errors"][0]["message"]
     assert "secret column" not in str(problem)
+
+
+def test_a_builtin_contact_table_is_accepted_by_name_and_an_unknown_one_is_a_422(live_server):
+    """wheel_rail.geometry {source: table, builtin: NAME}: the MIT geometry rebuilt
+    (solver.contact.mit_tables); an unknown name is refused naming the field."""
+    from solver import presets
+
+    spec = presets.load("mit-conventional-heumann-loaded").model_dump(mode="json")
+    spec["wheel_rail"].update(wheel_profile=None, rail_profile=None,
+                              geometry={"source": "table", "builtin": "mit-heumann"})
+    accepted = live_server.client.post(
+        "/analyses/curving", json={"spec": spec, "options": {"degree_of_curve": 5}})
+    assert accepted.status_code == 202, accepted.text
+    spec["wheel_rail"]["geometry"]["builtin"] = "mit-old"
+    problem = _problem(live_server.client.post(
+        "/analyses/curving", json={"spec": spec, "options": {"degree_of_curve": 5}}), 422)
+    assert problem["errors"][0]["field"].startswith("spec.wheel_rail.geometry")
+    assert "mit-heumann" in problem["errors"][0]["message"]
+    assert len(problem["errors"]) == 1, "only the errors of the spec's own family"
+
+
+def test_a_bad_spec_gets_the_errors_of_its_own_family_only(live_server):
+    """The spec is chosen by its kind: a locomotive missing fields lists the locomotive's
+    missing fields (before, every other family's errors followed: 32 for this body)."""
+    problem = _problem(live_server.client.post(
+        "/analyses/stability", json={"spec": {"kind": "locomotive", "name": "x"}}), 422)
+    fields = [e["field"] for e in problem["errors"]]
+    assert "spec.axles_per_truck" in fields and len(fields) == 7
+    assert all(f.startswith("spec.") and "locomotive" not in f for f in fields)
+    unknown = _problem(live_server.client.post(
+        "/analyses/stability", json={"spec": {"kind": "monorail"}}), 422)
+    assert unknown["errors"][0]["field"] == "spec" and "locomotive" in unknown["errors"][0][
+        "message"]
