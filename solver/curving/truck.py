@@ -15,9 +15,10 @@ Cant deficiency loads each body with m·g·φ_d and the coupler adds a lateral f
 half carbody (B vector, eq. H-6). The wheel/rail forces come from
 ``solver.curving.wheelset``.
 The unknowns of both wheelsets and the truck are solved together by Newton's method with
-continuation in curvature from tangent track; the Jacobian is exact for the suspension and
-taken by forward differences inside one compiled call for each wheelset's contact block
-(MINPACK hybrj and Levenberg-Marquardt with the same Jacobian as fallbacks).
+continuation in curvature from tangent track; the Jacobian is exact, the contact block's
+included (``solver.curving.tangents``), and residual, Jacobian and iteration are compiled
+(``solver.curving.truck_kernel``), with MINPACK hybrj and Levenberg-Marquardt on the same
+Jacobian as fallbacks.
 """
 
 from __future__ import annotations
@@ -27,16 +28,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import root
 
-from solver.curving.smoothing import smooth_clip, smooth_clip_slope
-from solver.curving.suspension import lateral_force, longitudinal_force
+from solver.curving.suspension import lateral_law, longitudinal_law
 from solver.curving.track import Curve
+from solver.curving.truck_kernel import newton, truck_jacobian, truck_residual
 from solver.curving.wheelset import (
     WheelsetContactModel,
     WheelsetState,
     evaluate,
     initial_unknowns,
-    jacobian,
-    outputs,
 )
 from solver.mechanics.assembly import SystemBuilder
 from solver.mechanics.truck import TruckCoordinates, add_suspension
@@ -51,15 +50,12 @@ BREAKAWAY_SMOOTHING = 1e-3
 """Relative width of the rounded corner of the breakaway characteristic (Fig. H.7)."""
 LENGTH_SCALE = 1e-3
 ANGLE_SCALE = 1e-3
-NEWTON_TOLERANCE = 1e-8
+NEWTON_TOLERANCE = 1e-10
 """Largest scaled residual of a converged equilibrium."""
 LATERAL_STEP = 8.0
 """Largest Newton step of a lateral displacement, in units of LENGTH_SCALE (8 mm, about a
 flange clearance): from tangent track the tread's linear response overshoots the flange
 by several clearances, and the contact-mode residual then saturates."""
-FD_STEP = 1.5e-8
-"""Forward-difference step of the contact block's Jacobian, in units of each variable's
-scale (≈ sqrt of machine epsilon)."""
 
 
 class CurvingConvergenceError(RuntimeError):
@@ -112,6 +108,7 @@ class TruckState:
     suspension_forces: np.ndarray  # generalized forces on COORDINATES[:7]
     residual: float
     continuation_steps: int
+    unknowns: np.ndarray  # the scaled unknowns x of the solver (a warm start's ``start``)
 
 
 class TruckCurving:
@@ -121,37 +118,45 @@ class TruckCurving:
                  contact: WheelsetContactModel, inputs: TruckInputs = TruckInputs()):
         self.spec, self.curve, self.sign, self.contact = spec, curve, sign, contact
         self.inputs = inputs
-        self._rest = np.array([*inputs.misalignment, 0.0, 0.0, 0.0, 0.0])
-        self._chord_per_curvature = sign * spec.carbody.truck_center_half_distance
         body, weight = spec.carbody, GRAVITY * curve.cant_deficiency
         self._unbalanced = weight * np.array(
             [spec.wheelset.mass, spec.truck.mass, 0.5 * (body.mass + body.payload_mass)])
         """Cant-deficiency forces m·g·φ_d on a wheelset, the truck and the half carbody."""
         self.stiffness = suspension_stiffness(spec, sign)
         self.n_contact = contact.unknowns
-        self.size = 2 * (2 + self.n_contact) + 3
-        self._scales = self._variable_scales()
         per = 2 + self.n_contact
-        self._steps = FD_STEP * self._scales[:per]
+        self.size = 2 * per + 3
+        self._scales = self._variable_scales()
         load, b = self.contact.load_scale, spec.truck.half_wheelbase
         rows = np.ones(self.size)
         rows[[0, per, 2 * per, 2 * per + 2]] = 1 / load
         rows[[1, per + 1, 2 * per + 1]] = 1 / (load * b)
-        self._row_scales = rows
+        """Scaling of each equation (rows): forces by the wheel load, moments by load × b,
+        the wheelsets' own residuals are scaled already."""
         self._laterals = np.array([0, per, 2 * per, 2 * per + 2])
         """Positions of the lateral displacements (wheelsets, truck, carbody) in x."""
         suspended = np.array([0, 1, per, per + 1, 2 * per, 2 * per + 1, 2 * per + 2])
-        self._suspension_block = np.ix_(suspended, suspended)
-        """Rows and columns of the unknowns that COORDINATES[:7] are (y, ψ of both
+        """Positions in x of the unknowns that COORDINATES[:7] are (y, ψ of both
         wheelsets, truck y and ψ, carbody y)."""
-        """Positions of the lateral displacements (wheelsets, truck, carbody) in x."""
-        """Scaling of each equation: forces by the wheel load, moments by load × b, the
-        wheelsets' own residuals are scaled already."""
-        p = spec.primary
-        self._linear_primary = None
-        if p.lateral_breakpoints is None and p.longitudinal_breakpoint is None:
-            self._linear_primary = np.column_stack(
-                [self._primary_forces(e) for e in np.eye(len(COORDINATES))])
+        curvature_q = np.array([0.0, -b, 0.0, b, 0.0, 0.0, 0.0,
+                                sign * body.truck_center_half_distance])
+        offset_q = -np.array([*inputs.misalignment, 0.0, 0.0, 0.0, -inputs.carbody_yaw])
+        """q = z[suspended] (+ the chord yaw) + κ·curvature_q + offset_q: the local track
+        tangent at each wheelset turned by ∓b/R, the carbody chord by s·l_s/R, minus the
+        misalignments."""
+        external = np.array([self._unbalanced[0], 0.0, self._unbalanced[0], 0.0,
+                             self._unbalanced[1], 0.0,
+                             self._unbalanced[2] + inputs.carbody_lateral_force])
+        """External forces on the suspended equations."""
+        sec, lateral, longitudinal = (spec.secondary, lateral_law(spec.primary),
+                                      longitudinal_law(spec.primary))
+        self._truck = (
+            self._scales, rows, rows[:, None] * self._scales[None, :], suspended,
+            curvature_q, offset_q, external, self.stiffness, b, spec.primary.half_spacing,
+            lateral.rates, lateral.breakpoints, lateral.width, longitudinal.rates,
+            longitudinal.breakpoints, longitudinal.width, sec.yaw_stiffness,
+            sec.yaw_breakaway_torque, BREAKAWAY_SMOOTHING * max(sec.yaw_breakaway_torque, 1.0))
+        """The fixed data of the compiled equations (solver.curving.truck_kernel.TRUCK_FIELDS)."""
 
     def _variable_scales(self) -> np.ndarray:
         load = self.contact.wheel_loads.mean()
@@ -159,109 +164,41 @@ class TruckCurving:
         wheelset = [LENGTH_SCALE, ANGLE_SCALE, *contact]
         return np.array(wheelset * 2 + [LENGTH_SCALE, ANGLE_SCALE, LENGTH_SCALE])
 
-    def _split(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        per = 2 + self.n_contact
-        return z[:per], z[per:2 * per], z[2 * per:]
-
-    def _coordinates(self, z: np.ndarray, curvature: float) -> tuple[np.ndarray, float]:
-        """Suspension coordinates q (COORDINATES, minus the misalignments) and the chord yaw."""
-        w1, w2, (yt, psit, ycs) = self._split(z)
-        b = self.spec.truck.half_wheelbase
-        chord_yaw = self._chord_per_curvature * curvature + self.inputs.carbody_yaw
-        q = np.array([w1[0], w1[1] - b * curvature, w2[0], w2[1] + b * curvature,
-                      yt, psit, ycs, chord_yaw]) - self._rest
-        return q, chord_yaw
-
-    def _breakaway(self, psit: float, chord_yaw: float) -> tuple[float, float]:
-        """Secondary yaw torque on the truck (Fig. H.7, rounded corners) and d/dψ_T."""
-        sec = self.spec.secondary
-        limit = sec.yaw_breakaway_torque
-        width = BREAKAWAY_SMOOTHING * max(sec.yaw_breakaway_torque, 1.0)
-        v = sec.yaw_stiffness * (psit - chord_yaw)
-        return (-float(smooth_clip(v, -limit, limit, width)),
-                -sec.yaw_stiffness * float(smooth_clip_slope(v, -limit, limit, width)))
-
-    def _assemble(self, z: np.ndarray, curvature: float, contact: list[np.ndarray]
-                  ) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
-        """Scaled residuals from the wheelsets' ``outputs`` ([F_y, M_z, own...] each);
-        also the generalized suspension forces, the secondary torque and q."""
-        q, chord_yaw = self._coordinates(z, curvature)
-        primary = (self._primary_forces(q) if self._linear_primary is None
-                   else self._linear_primary @ q)
-        generalized = primary - self.stiffness @ q
-        torque, _ = self._breakaway(z[-2], chord_yaw)
-        unbalanced, load = self._unbalanced, self.contact.load_scale
-        b = self.spec.truck.half_wheelbase
-        out = []
-        for index, w in enumerate(contact):
-            lateral = generalized[2 * index] + w[0] + unbalanced[0]
-            yaw = generalized[2 * index + 1] + w[1]
-            out.append(np.concatenate([[lateral / load, yaw / (load * b)], w[2:]]))
-        out.append(np.array([(generalized[4] + unbalanced[1]) / load,
-                             (generalized[5] + torque) / (load * b),
-                             (generalized[6] + unbalanced[2] + self.inputs.carbody_lateral_force)
-                             / load]))
-        return np.concatenate(out), generalized, torque, q
+    def _equations(self, x: np.ndarray, curvature: float, with_jacobian: bool
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Scaled residuals, their Jacobian (if asked) and the suspension forces
+        (generalized on COORDINATES[:7], then the secondary torque), one compiled call."""
+        residual, suspension = np.empty(self.size), np.empty(8)
+        jac = np.empty((self.size, self.size))
+        x = np.ascontiguousarray(x, dtype=float)
+        if with_jacobian:
+            truck_jacobian(self.contact.kernel, self._truck, x, curvature, residual, jac,
+                           suspension)
+        else:
+            truck_residual(self.contact.kernel, self._truck, x, curvature, residual, suspension)
+        return residual, jac, suspension
 
     def residual(self, x: np.ndarray, curvature: float) -> np.ndarray:
         """Scaled residuals of all equations at scaled unknowns ``x``."""
-        z = x * self._scales
-        contact = [outputs(self.contact, w[0], w[1], w[2:], curvature) for w in self._split(z)[:2]]
-        return self._assemble(z, curvature, contact)[0]
+        return self._equations(x, curvature, False)[0]
 
     def residual_and_jacobian(self, x: np.ndarray, curvature: float
                               ) -> tuple[np.ndarray, np.ndarray]:
-        """Residuals and their Jacobian over ``x``: the suspension part exactly (the
-        stiffness matrix, the primary springs' slopes, the breakaway slope), each wheelset's
-        contact block by forward differences inside one compiled call
-        (:func:`solver.curving.wheelset.jacobian`)."""
-        z = x * self._scales
-        per = 2 + self.n_contact
-        blocks = [jacobian(self.contact, w[0], w[1], w[2:], curvature, self._steps)
-                  for w in self._split(z)[:2]]
-        residual, _, _, q = self._assemble(z, curvature, [out for out, _ in blocks])
-        jac = np.zeros((self.size, self.size))
-        for index, (_, block) in enumerate(blocks):
-            jac[index * per:(index + 1) * per, index * per:(index + 1) * per] = block
-        jac[self._suspension_block] += (self._primary_slopes(q) - self.stiffness)[:7, :7]
-        jac[2 * per + 1, 2 * per + 1] += self._breakaway(
-            z[-2], self._coordinates(z, curvature)[1])[1]
-        return residual, jac * self._row_scales[:, None] * self._scales[None, :]
+        """Residuals and their exact Jacobian over ``x`` (the suspension's stiffness
+        matrix, primary spring slopes and breakaway slope; each wheelset's contact block
+        from :func:`solver.curving.wheelset.jacobian`), one compiled call."""
+        residual, jac, _ = self._equations(x, curvature, True)
+        return residual, jac
 
     def state(self, x: np.ndarray, curvature: float) -> TruckState:
         """The truck's state (wheelset contact states for the results) at ``x``."""
         z = x * self._scales
-        w1, w2, (yt, psit, ycs) = self._split(z)
+        per = 2 + self.n_contact
+        w1, w2, (yt, psit, ycs) = z[:per], z[per:2 * per], z[2 * per:]
         states = [evaluate(self.contact, w[0], w[1], w[2:], curvature)[0] for w in (w1, w2)]
-        contact = [outputs(self.contact, w[0], w[1], w[2:], curvature) for w in (w1, w2)]
-        residual, generalized, torque, _ = self._assemble(z, curvature, contact)
-        return TruckState((states[0], states[1]), yt, psit, ycs, torque, generalized[:7],
-                          float(np.max(np.abs(residual))), 0)
-
-    def _primary_forces(self, q: np.ndarray) -> np.ndarray:
-        """Generalized forces of the primary springs, two axleboxes per wheelset (H.1.2)."""
-        p, b = self.spec.primary, self.spec.truck.half_wheelbase
-        forces = np.zeros(len(COORDINATES))
-        for i, x in ((0, b), (2, -b)):
-            lateral = 2 * lateral_force(p, q[i] - (q[4] + x * q[5]))
-            forces[[i, 4, 5]] += (-lateral, lateral, x * lateral)
-            couple = 2 * p.half_spacing * longitudinal_force(p, p.half_spacing * (q[i + 1] - q[5]))
-            forces[[i + 1, 5]] += (-couple, couple)
-        return forces
-
-    def _primary_slopes(self, q: np.ndarray) -> np.ndarray:
-        """d(primary generalized forces)/dq: constant for linear springs (computed once),
-        by central differences of the rounded piecewise-linear springs otherwise."""
-        if self._linear_primary is not None:
-            return self._linear_primary
-        slopes = np.zeros((len(COORDINATES), len(COORDINATES)))
-        for j in range(6):
-            h = 1e-9
-            up, down = q.copy(), q.copy()
-            up[j] += h
-            down[j] -= h
-            slopes[:, j] = (self._primary_forces(up) - self._primary_forces(down)) / (2 * h)
-        return slopes
+        residual, _, suspension = self._equations(x, curvature, False)
+        return TruckState((states[0], states[1]), yt, psit, ycs, float(suspension[7]),
+                          suspension[:7].copy(), float(np.abs(residual).max()), 0, x.copy())
 
     def initial_guess(self) -> np.ndarray:
         wheelset = np.concatenate([[0.0, 0.0], initial_unknowns(self.contact)])
@@ -281,7 +218,7 @@ class TruckCurving:
         best = (x_new, worst)
         for method in ("hybr", "lm"):
             solution = root(fun, x, jac=True, method=method, options={"xtol": 1e-12})
-            worst = float(np.max(np.abs(solution.fun)))
+            worst = float(np.abs(solution.fun).max())
             best = min(best, (solution.x, worst), key=lambda pair: pair[1])
             if worst < NEWTON_TOLERANCE:
                 break
@@ -289,33 +226,13 @@ class TruckCurving:
 
     def _newton(self, x: np.ndarray, curvature: float, max_iterations: int = 30
                 ) -> tuple[np.ndarray, float]:
-        residual, jac = self.residual_and_jacobian(x, curvature)
-        norm = float(residual @ residual)
-        trial_jac: np.ndarray | None
-        for _ in range(max_iterations):
-            if np.max(np.abs(residual)) < NEWTON_TOLERANCE:
-                break
-            try:
-                step = np.linalg.solve(jac, -residual)
-            except np.linalg.LinAlgError:
-                break
-            lateral = float(np.max(np.abs(step[self._laterals])))
-            if lateral > LATERAL_STEP:
-                step *= LATERAL_STEP / lateral
-            trial = x + step
-            trial_residual, trial_jac = self.residual_and_jacobian(trial, curvature)
-            fraction = 1.0
-            while not _decreases(trial_residual, norm, fraction):
-                fraction /= 2
-                if fraction < 1e-3:
-                    return x, float(np.max(np.abs(residual)))
-                trial = x + fraction * step
-                trial_residual, trial_jac = self.residual(trial, curvature), None
-            x, residual = trial, trial_residual
-            jac = (trial_jac if trial_jac is not None
-                   else self.residual_and_jacobian(x, curvature)[1])
-            norm = float(residual @ residual)
-        return x, float(np.max(np.abs(residual)))
+        """Newton's method with the lateral step cap and line search, compiled
+        (:func:`solver.curving.truck_kernel.newton`)."""
+        solution, worst = newton(self.contact.kernel, self._truck,
+                                 np.ascontiguousarray(x, dtype=float), curvature,
+                                 self._laterals, LATERAL_STEP, NEWTON_TOLERANCE,
+                                 max_iterations)
+        return solution, float(worst)
 
     def _jump(self, x: np.ndarray, target: float, tolerance: float, reached: float,
               steps: int) -> tuple[np.ndarray, int]:
@@ -341,14 +258,22 @@ class TruckCurving:
         result: np.ndarray = z / self._scales
         return result
 
-    def solve(self, tolerance: float = 1e-8, first_step: float = 3e-3,
-              smallest_fraction: float = 1 / 256) -> TruckState:
+    def solve(self, tolerance: float = NEWTON_TOLERANCE, first_step: float = 3e-3,
+              smallest_fraction: float = 1 / 256, start: np.ndarray | None = None
+              ) -> TruckState:
         """Continuation in curvature from tangent track: steps of at most ``first_step``
         (1/m, about a 5° curve) that grow by half after a success and halve after a
         failure. If the path ends (a fold: the equilibrium jumps to another branch), the
         full curvature is tried directly from the last equilibrium and from a flanging
-        guess before giving up."""
+        guess before giving up. ``start`` (the scaled unknowns of a neighbouring
+        equilibrium, :attr:`TruckState.unknowns`): Newton's method at the full curvature
+        from there first (a warm start along a study axis); the continuation runs only if
+        that does not converge."""
         target = self.curve.curvature
+        if start is not None and start.shape == (self.size,):
+            solution, worst = self._newton(start, target)
+            if worst < tolerance:
+                return self._checked(solution, target, 1)
         x, reached, steps = self.initial_guess(), 0.0, 0
         step = min(target, first_step)
         while reached < target * (1 - 1e-12):
@@ -362,13 +287,11 @@ class TruckCurving:
             if step < smallest_fraction * target:
                 x, steps = self._jump(x, target, tolerance, reached, steps)
                 break
-        state = self.state(x, target)
+        return self._checked(x, target, steps)
+
+    def _checked(self, x: np.ndarray, curvature: float, steps: int) -> TruckState:
+        state = self.state(x, curvature)
         if state.residual > 1e-6:
             raise CurvingConvergenceError("equilibrium residual too large", state.residual)
         return replace(state, continuation_steps=steps)
 
-
-def _decreases(residual: np.ndarray, norm: float, fraction: float) -> bool:
-    """Armijo condition of the Newton line search on the squared residual norm."""
-    trial = float(residual @ residual)
-    return bool(np.isfinite(trial) and trial < (1 - 1e-4 * fraction) * norm)
