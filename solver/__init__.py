@@ -3,3 +3,7 @@
 Pure numpy/scipy/pydantic; never imports from ``app``. Data flows one way:
 spec (``solver.spec``) -> model (``solver.stability.truck6`` ...) -> analysis -> result.
 """
+
+from solver import compiled_cache
+
+compiled_cache.install()  # before any kernel module is imported: see solver.compiled_cache

@@ -47,3 +47,53 @@ def test_a_fresh_process_loads_the_kernel_from_the_cache(tmp_path):
     second = _run(tmp_path)
     assert second == {"hits": 4, "misses": 0}
     assert _cache_files(tmp_path) == files
+
+
+EDITED_CALLEE_PROBE = """
+import json
+from solver import presets
+from solver.nonlinear import parameters as P
+from solver.nonlinear.contact import wheelset_contact
+p = P.pack(presets.load("indian-freight-empty"), 40.0)
+wheelset_contact(0.001, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, p)
+stats = wheelset_contact.stats
+print(json.dumps({"hits": sum(stats.cache_hits.values()),
+                  "misses": sum(stats.cache_misses.values())}))
+"""
+
+
+def _run_copy(root: Path) -> dict:
+    """The probe against the copy of the package in ``root`` (its own in-tree cache)."""
+    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "PYTHONPATH")}
+    out = subprocess.run([sys.executable, "-c", EDITED_CALLEE_PROBE], cwd=root, env=env,
+                         capture_output=True, text=True, check=True, timeout=300)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_an_edit_of_a_module_the_kernel_compiles_in_recompiles_it(tmp_path):
+    """``wheelset_contact`` (solver/nonlinear/contact.py) compiles in the creep law of
+    solver/creep/heuristic.py. numba stamps a cache with the defining file only, so an edit
+    of the creep law left the stale machine code in use; the solver's locator stamps it with
+    every solver module it imports (solver.compiled_cache)."""
+    import shutil
+
+    shutil.copytree(Path(__file__).resolve().parents[2] / "solver", tmp_path / "solver",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    assert _run_copy(tmp_path) == {"hits": 0, "misses": 1}
+    assert _run_copy(tmp_path) == {"hits": 1, "misses": 0}
+    index_files = sorted(tmp_path.rglob("contact.wheelset_contact-*.nbi"))
+    callee = tmp_path / "solver" / "creep" / "heuristic.py"
+    callee.write_text(callee.read_text() + "\n# an edit\n")
+    assert _run_copy(tmp_path) == {"hits": 0, "misses": 1}
+    assert sorted(tmp_path.rglob("contact.wheelset_contact-*.nbi")) == index_files
+    assert _run_copy(tmp_path) == {"hits": 1, "misses": 0}
+
+
+def test_the_stamp_covers_the_modules_a_kernel_imports_and_no_others():
+    from solver import compiled_cache
+
+    root = compiled_cache.SOLVER_ROOT
+    names = {str(p.relative_to(root)) for p in compiled_cache.closure(
+        root / "curving" / "wheelset.py")}
+    assert {"curving/wheelset.py", "curving/tangents.py", "creep/heuristic.py"} <= names
+    assert "spec/freight.py" not in names and "nonlinear/model.py" not in names
