@@ -33,6 +33,8 @@ USER raildyn
 ENV RAILDYN_DATABASE_URL=sqlite:////data/raildyn.db \
     NUMBA_CACHE_DIR=/home/raildyn/.cache/numba \
     MPLCONFIGDIR=/home/raildyn/.cache/matplotlib
+# Compile the numba kernels into the image (about 1 min), not on the first request.
+RUN python -m solver.warmup
 VOLUME ["/data"]
 EXPOSE 8000
 HEALTHCHECK --interval=30s --timeout=5s --start-period=60s --retries=3 \
