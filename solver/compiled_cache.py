@@ -86,33 +86,28 @@ def _in_solver(py_file: str) -> bool:
     return Path(py_file).resolve().is_relative_to(SOLVER_ROOT)
 
 
-class _DependencyStamp:
-    """Locator mixin: the source stamp is :func:`dependency_stamp` of the kernel's file."""
+class _SolverKernels:
+    """Locator mixin: only kernels defined under ``solver/``, stamped with
+    :func:`dependency_stamp` of their file."""
 
     _py_file: str
 
     def get_source_stamp(self) -> str:
         return dependency_stamp(self._py_file)
 
+    @classmethod
+    def from_function(cls, py_func: Any, py_file: str) -> Any:
+        if not _in_solver(py_file):
+            return None
+        return super().from_function(py_func, py_file)  # type: ignore[misc]
 
-class SolverUserProvidedLocator(_DependencyStamp, caching.UserProvidedCacheLocator):
+
+class SolverUserProvidedLocator(_SolverKernels, caching.UserProvidedCacheLocator):
     """``NUMBA_CACHE_DIR`` set: numba's own directory layout, the dependency stamp."""
 
-    @classmethod
-    def from_function(cls, py_func: Any, py_file: str) -> Any:
-        if not _in_solver(py_file):
-            return None
-        return super().from_function(py_func, py_file)  # type: ignore[no-untyped-call]
 
-
-class SolverInTreeLocator(_DependencyStamp, caching.InTreeCacheLocator):
+class SolverInTreeLocator(_SolverKernels, caching.InTreeCacheLocator):
     """The ``__pycache__`` next to the source (numba's default), the dependency stamp."""
-
-    @classmethod
-    def from_function(cls, py_func: Any, py_file: str) -> Any:
-        if not _in_solver(py_file):
-            return None
-        return super().from_function(py_func, py_file)  # type: ignore[no-untyped-call]
 
 
 def install() -> None:

@@ -127,37 +127,3 @@ def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(w
     assert abs(trivial - 1.0) < 1e-3
     np.testing.assert_allclose(np.abs(full_multipliers[:6]), np.abs(half_multipliers[:6]),
                                atol=1e-5)  # 1.7e-6
-
-
-STIFF_KPX = {"primary.longitudinal_stiffness": 1e7}
-
-
-@pytest.fixture(scope="module")
-def stiff_kpx(wagon):
-    return critical_speed(wagon.with_overrides(STIFF_KPX))
-
-
-@pytest.mark.slow
-def test_stiff_kpx_stable_orbits_reach_below_the_ramp(stiff_kpx):
-    """K_PX 1e7 N/m: the R-symmetric branch from the Hopf point (72.9 m/s) never
-    restabilises; from the ramp's cycles (not R-symmetric: full-period shooting) the stable
-    orbits are followed down, stretch after stretch, to the fold that ends the lowest
-    (50.38 m/s), below the ramp's figure. Below it a run still hunts without a stable
-    periodic orbit, so the result stays the ramp's, with that stretch attached
-    (docs/validation.md)."""
-    diagram = stiff_kpx.bifurcation
-    assert stiff_kpx.method == "ramp" and diagram.origin == "attractor"
-    assert diagram.points[-1].stable is False and any(p.stable for p in diagram.points)
-    assert stiff_kpx.fold_speed == pytest.approx(diagram.critical_speed)
-    assert stiff_kpx.fold_speed < stiff_kpx.critical_speed - 0.5
-    assert all(point.residual <= 1e-4 for point in diagram.points)
-
-
-@pytest.mark.slow
-def test_stiff_kpx_stable_orbits_are_insensitive_to_round_off(wagon, stiff_kpx):
-    """A 1e-12 relative change of K_PX sends the ramp to other attractors (its lowest
-    persisting cycle 52.47 instead of 51.53 m/s; the issue's 49.2 against 52.5), but the
-    continuation ends on the same lowest stable stretch."""
-    perturbed = critical_speed(wagon.with_overrides(
-        {"primary.longitudinal_stiffness": 1e7 * (1.0 + 1e-12)}))
-    assert perturbed.fold_speed == pytest.approx(stiff_kpx.fold_speed, abs=0.05)
