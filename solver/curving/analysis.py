@@ -8,10 +8,11 @@ from typing import cast
 import numpy as np
 
 from solver.contact.patches import patches
-from solver.contact.table import ConstraintTable
+from solver.contact.table import JUMP, ConstraintTable
 from solver.contact.tables import pair_table
 from solver.curving.contact import ContactArrays, CreepCoefficientSet
 from solver.curving.result import (
+    ContactType,
     CurvingResult,
     PatchResult,
     TruckResult,
@@ -35,7 +36,9 @@ a transit car's ends lie about a quarter of l_s beyond them)."""
 REGIONS = ("tread", "flange")
 SIDES = ("left", "right")
 LOADED = 1e-6
-"""Share of the wheel load below which a patch counts as unloaded."""
+"""Share of the wheel load below which a patch counts as unloaded (not reported)."""
+CONTACT_SHARE = 0.01
+"""Share of the wheel load a region must carry to count in the wheel's contact type."""
 
 
 def creep_coefficient_set(spec: VehicleSpec, table: ConstraintTable) -> CreepCoefficientSet:
@@ -266,11 +269,11 @@ def _wheel_result(spec: VehicleSpec, w: WheelsetState, wheelset: int, side: int)
     f = w.patches
     load_share = f.normal_load[side] / max(f.normal_load[side].sum(), 1e-9)
     loaded = [r for r in (0, 1) if load_share[r] > LOADED]
-    contact = "two-point" if len(loaded) == 2 else REGIONS[loaded[0]] if loaded else "tread"
-    lateral = float(f.force[side, :, 1].sum())
-    vertical = float(f.force[side, :, 2].sum())
     n = w.patches.normal
     track_angle = np.arctan2(np.abs(n[..., 1]), n[..., 2])
+    contact = _contact_type(load_share, track_angle[side])
+    lateral = float(f.force[side, :, 1].sum())
+    vertical = float(f.force[side, :, 2].sum())
     delta = max((track_angle[side, r] for r in loaded), default=0.0)
     mu = spec.wheel_rail.friction_coefficient
     patches = [
@@ -294,6 +297,18 @@ def _wheel_result(spec: VehicleSpec, w: WheelsetState, wheelset: int, side: int)
         nadal_limit=(np.tan(delta) - mu) / (1 + mu * np.tan(delta)),
         work=float(f.work[side].sum()), patches=patches,
     )
+
+
+def _contact_type(load_share: np.ndarray, angle: np.ndarray) -> ContactType:
+    """'two-point' when both regions carry at least ``CONTACT_SHARE`` of the wheel's load at
+    contact angles more than ``JUMP`` apart (two separate points, App. F.1.3.2); otherwise
+    the region carrying more. On a single-point profile (Heumann) the one contact point
+    passes from the tread region to the flange region with both patches loaded at the
+    switch, at nearly the same angle: that is one point, not two."""
+    carrying = [r for r in (0, 1) if load_share[r] >= CONTACT_SHARE]
+    if len(carrying) == 2 and abs(angle[1] - angle[0]) > JUMP:
+        return "two-point"
+    return "flange" if load_share[1] > load_share[0] else "tread"
 
 
 def _power_balance_error(state: TruckState, curvature: float, drive_torque: float) -> float:

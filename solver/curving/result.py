@@ -6,6 +6,8 @@ from typing import Literal
 
 from pydantic import BaseModel, Field
 
+ContactType = Literal["tread", "flange", "two-point"]
+"""A wheel's contact: one point on the tread or the flange region, or two separate points."""
 
 class PatchResult(BaseModel):
     """One contact patch (tread or flange) of one wheel."""
@@ -28,7 +30,7 @@ class WheelResult(BaseModel):
 
     wheelset: int = Field(description="1 = lead, 2 = trailing wheelset of the truck")
     side: Literal["left", "right"] = Field(description="left = outer (high) rail")
-    contact: Literal["tread", "flange", "two-point"] = Field(description="Contact type")
+    contact: ContactType = Field(description="Contact type")
     lateral_force: float = Field(description="Lateral force of the rail on the wheel, N (+ left)")
     vertical_force: float = Field(description="Vertical force of the rail on the wheel, N")
     l_over_v: float = Field(description="|lateral| / vertical force, -")

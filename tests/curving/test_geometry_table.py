@@ -105,3 +105,20 @@ def test_a_profile_pair_as_geometry_equals_the_profile_fields(baseline, from_pro
         "source": "profiles", "wheel": "aar-1-20-new", "rail": "worn-rail"}})
     assert_same_result(from_profiles, curving.analyze(spec, degree_of_curve=10), rel=0.0)
     assert np.isfinite(from_profiles.flanging_wheel_work)
+
+
+def test_a_single_point_climb_is_not_labelled_two_point():
+    """On the Heumann table the flanging wheel's one contact point passes from the tread
+    region to the flange region (both patches loaded at the switch, at nearly the same
+    angle); the new wheel's jump puts two separate points on the wheel (3° and 65°)."""
+    from solver import curving, presets
+
+    heumann = presets.load("mit-conventional-heumann-loaded")
+    data = heumann.model_dump(mode="json")
+    data["wheel_rail"].update(wheel_profile=None, rail_profile=None,
+                              geometry={"source": "table", "builtin": "mit-heumann"})
+    flanging = curving.analyze(type(heumann).parse(data), degree_of_curve=10).trucks[0].wheels[0]
+    assert {p.region for p in flanging.patches} == {"tread", "flange"}
+    assert flanging.contact == "flange"
+    new = curving.analyze(presets.load("mit-conventional-new-loaded"), degree_of_curve=10)
+    assert new.trucks[0].wheels[0].contact == "two-point"
