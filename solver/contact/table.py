@@ -87,6 +87,17 @@ class ConstraintTable:
     def __post_init__(self) -> None:
         validate(self)
 
+    def __eq__(self, other: object) -> bool:
+        """Same nodes and values (a missing flange point, NaN, equals a missing one), same
+        symmetry and name. The generated dataclass equality compared the arrays as a tuple,
+        which raised for two tables read separately (e.g. from one file, point after point
+        of a study)."""
+        if not isinstance(other, ConstraintTable):
+            return NotImplemented
+        return (self.symmetric == other.symmetric and self.name == other.name
+                and all(np.array_equal(getattr(self, f), getattr(other, f), equal_nan=True)
+                        for f in ("y", "roll", *FIELDS)))
+
     @classmethod
     def of(cls, table: ContactTable, name: str = "") -> ConstraintTable:
         """The constraint functions of a profile pair's contact table: each region's point

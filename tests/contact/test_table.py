@@ -165,3 +165,17 @@ def test_centre_coefficients_of_an_asymmetric_table_are_taken_at_its_equilibrium
     expected, got = symmetric.centre_coefficients(0.7071), moved.centre_coefficients(0.7071)
     for name in ("conicity", "contact_angle", "contact_angle_difference", "roll_coefficient"):
         assert getattr(got, name) == pytest.approx(getattr(expected, name), rel=1e-9), name
+
+
+def test_tables_read_separately_compare_equal_by_value(new_wheel, tmp_path):
+    """Equality by value (NaN flange points equal): a spec re-parsed for every study point
+    reads its table file again, and comparing its wheel_rail with the last point's raised."""
+    path = tmp_path / "t.json"
+    table_io.write(new_wheel, path)
+    first, second = table_io.read(path), table_io.read(path)
+    assert first is not second and first == second
+    shifted = ConstraintTable(y=first.y, roll=first.roll, rolling_radius=first.rolling_radius
+                              + 1e-6, contact_angle=first.contact_angle,
+                              lateral_position=first.lateral_position, gap=first.gap,
+                              name=first.name)
+    assert shifted != first and first != "a table"

@@ -69,3 +69,25 @@ def test_a_flexible_rail_point_after_a_rigid_one_starts_cold():
     warm = curving.analyze(flexible, degree_of_curve=10, sweep=sweep)
     _assert_same(curving.analyze(flexible, degree_of_curve=10), warm)
     assert warm.trucks[0].continuation_steps > 1
+
+
+def test_a_sweep_over_a_spec_on_a_table_file_reuses_its_geometry(tmp_path):
+    """Each study point re-parses the spec and reads the table file again; the sweep
+    compares wheel_rail by value and keeps the geometry (it raised on the second point)."""
+    from solver import presets
+    from solver.contact import table_io
+    from solver.contact.tables import pair_constraints
+    from solver.curving.analysis import Sweep, analyze
+
+    path = tmp_path / "table.json"
+    table_io.write(pair_constraints("aar-1-20-new", "worn-rail"), path)
+    data = presets.load("mit-conventional-new-loaded").model_dump(mode="json")
+    data["wheel_rail"].update(wheel_profile=None, rail_profile=None,
+                              geometry={"source": "table", "file": str(path)})
+    spec = type(presets.load("mit-conventional-new-loaded")).parse(data)
+    sweep = Sweep()
+    analyze(spec, degree_of_curve=5, sweep=sweep)
+    geometry = sweep.geometry
+    analyze(spec.with_overrides({"primary.longitudinal_stiffness": 1e6}), degree_of_curve=5,
+            sweep=sweep)
+    assert sweep.geometry is geometry
