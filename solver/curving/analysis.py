@@ -114,7 +114,11 @@ class ContactGeometry:
     switch_excursion: float | None
 
     @classmethod
-    def of(cls, spec: VehicleSpec) -> ContactGeometry:
+    def of(cls, spec: VehicleSpec, previous: ContactGeometry | None = None) -> ContactGeometry:
+        """The geometry of ``spec.wheel_rail``: ``previous`` if it was built for an equal
+        one, else built anew."""
+        if previous is not None and previous.wheel_rail == spec.wheel_rail:
+            return previous
         table = spec.wheel_rail.constraint_table()
         return cls(spec.wheel_rail, table, creep_coefficient_set(spec, table),
                    ContactArrays.of(table), table.flange_contact_displacement())
@@ -127,8 +131,7 @@ def contact_model(spec: VehicleSpec, condition: Curve | None = None,
     coefficients and loads; ``geometry`` is reused if it was built for the same
     ``wheel_rail``."""
     wr = spec.wheel_rail
-    if geometry is None or geometry.wheel_rail != wr:
-        geometry = ContactGeometry.of(spec)
+    geometry = ContactGeometry.of(spec, geometry)
     return WheelsetContactModel(
         table=geometry.table, coefficients=geometry.coefficients,
         friction=wr.friction_coefficient,
@@ -181,8 +184,7 @@ def analyze(spec: VehicleSpec, *, degree_of_curve: float | None = None,
                       superelevation=superelevation, cant_deficiency=cant_deficiency,
                       speed=speed)
     sweep = Sweep() if sweep is None else sweep
-    if sweep.geometry is None or sweep.geometry.wheel_rail != spec.wheel_rail:
-        sweep.geometry = ContactGeometry.of(spec)
+    sweep.geometry = ContactGeometry.of(spec, sweep.geometry)
     model = contact_model(spec, condition, drive_torque, sweep.geometry)
     reach = (COUPLER_REACH * spec.carbody.truck_center_half_distance
              if coupler_distance is None else coupler_distance)

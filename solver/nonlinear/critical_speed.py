@@ -172,8 +172,7 @@ def _stable_branch(spec: FreightWagonSpec, seed: Attractor
                        initial_mode=seed.mode)
     if not _hunts(settled):
         return None, settled  # no cycle here (a ramp run of 8 s can be a slow decay)
-    start = Attractor(cast(np.ndarray, settled.final_state),
-                      cast(np.ndarray, settled.final_mode), seed.speed)
+    start = _end_of(settled, seed.speed)
     try:
         diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, start=start)
     except (ShootingError, ValueError):
@@ -209,8 +208,7 @@ def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
         return None, False
     diagram, settled = cast(BifurcationDiagram, found[0]), found[1]
     for _ in range(MAX_HOPS):
-        below = Attractor(cast(np.ndarray, settled.final_state),
-                          cast(np.ndarray, settled.final_mode), diagram.critical_speed - HOP)
+        below = _end_of(settled, diagram.critical_speed - HOP)
         lower, run = _stable_branch(spec, below)
         if lower is None:
             return diagram, not _hunts(run)
@@ -220,11 +218,15 @@ def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
     return diagram, False  # no run below the last stretch was seen to decay
 
 
+def _end_of(run: SimulationResult, speed: float) -> Attractor:
+    """The final state and contact modes of ``run``, as a start at ``speed``."""
+    return Attractor(cast(np.ndarray, run.final_state), cast(np.ndarray, run.final_mode), speed)
+
+
 def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:
     """Append the end of ``run`` to ``seeds`` if it is on a persisting cycle."""
     if _hunts(run):
-        seeds.append(Attractor(cast(np.ndarray, run.final_state),
-                               cast(np.ndarray, run.final_mode), run.speed))
+        seeds.append(_end_of(run, run.speed))
 
 
 def ramp_critical_speed(
