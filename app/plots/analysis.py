@@ -167,11 +167,15 @@ def _bars(ax: Axes, components: list[ModeComponent], amplitudes: npt.ArrayLike,
 def bifurcation_diagram(result: NonlinearCriticalSpeed, units: UnitSystem = "si") -> Figure:
     """Leading-wheelset limit-cycle amplitude at every speed of the ramp-down, persisting and
     decaying runs marked, with the nonlinear critical speed and the linear Hopf point; for a
-    continuation result the followed orbit branch (``app.plots.bifurcation``, SI)."""
+    continuation result the followed orbit branch (``app.plots.bifurcation``, SI), and for a
+    tracking result the long runs below it and where the hunting stops."""
     if result.bifurcation is not None:
         from app.plots.bifurcation import bifurcation_figure
 
-        return bifurcation_figure(result.bifurcation)
+        figure = bifurcation_figure(result.bifurcation)
+        if result.method == "tracking":
+            _add_tracking(figure.axes[0], result)
+        return figure
     fig = new_figure()
     ax = fig.add_subplot()
     for persistent, marker, label in ((True, "o", "limit cycle"), (False, "x", "decaying")):
@@ -189,6 +193,20 @@ def bifurcation_diagram(result: NonlinearCriticalSpeed, units: UnitSystem = "si"
     ax.set_title("bifurcation diagram (ramp-down)")
     ax.legend(fontsize=8)
     return fig
+
+
+def _add_tracking(axis: Axes, result: NonlinearCriticalSpeed) -> None:
+    """The tracking runs (m/s, mm like the orbit diagram): hunting ones as dots, decaying
+    ones as crosses, and the speed where the hunting stops."""
+    for persistent, marker, label in ((True, ".", "hunting (long runs)"),
+                                      (False, "x", "decayed (long runs)")):
+        points = [b for b in result.branch if b.persistent == persistent]
+        axis.plot([b.speed for b in points], [b.amplitude * 1e3 for b in points], marker,
+                  color="C1", label=label)
+    if result.critical_speed is not None:
+        axis.axvline(result.critical_speed, color="C1", lw=0.8,
+                     label=f"hunting stops {result.critical_speed:.2f} m/s")
+    axis.legend(fontsize="small")
 
 
 def curving_positions(result: CurvingResult, units: UnitSystem = "si") -> Figure:

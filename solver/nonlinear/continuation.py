@@ -325,6 +325,18 @@ def _near(outcome: _Outcome | None, prediction: np.ndarray, step: float, onsets:
     return outcome
 
 
+def _amplitude_reversed(du: np.ndarray, tangent: np.ndarray) -> bool:
+    """A secant step that lowers the orbit's amplitude (the section rate ẏ_W1(0)) where the
+    last secant raised it, or the reverse: the corrector crossed a sharp fold and came back
+    along the other side (K_PY 3.6e6 N/m, C_PX 30 kN·s/m: across the flange fold at 38.83
+    m/s onto the stable orbits, then back down the unstable ones to the Hopf point, which
+    was then taken for the critical speed). The amplitude grows along the hunting branch
+    through its folds, so a reversal is a failed step (halved, with a true tangent, itself
+    oriented so that the amplitude keeps growing: at that corner the secant from the far
+    side makes more than 90° with the forward tangent)."""
+    return bool(du[AMPLITUDE_UNKNOWN] * tangent[AMPLITUDE_UNKNOWN] < 0.0)
+
+
 def _hermite_extremum(v0: float, d0: float, v1: float, d1: float, h: float) -> float | None:
     """θ ∈ (0, 1) where the cubic Hermite interpolant of (v0, v0') → (v1, v1') over length h
     has zero slope, or None."""
@@ -516,8 +528,9 @@ class _Follower:
             tangent = _tangent(jac_new, current.tangent)
         else:
             tangent = (u - current.u) / np.linalg.norm(u - current.u)
-        turned = tangent @ current.tangent < math.cos(MAX_TURN)
-        if self.every_point and turned and step > self.min_step:
+        turned = tangent @ current.tangent < math.cos(MAX_TURN) if self.every_point else (
+            _amplitude_reversed(u - current.u, current.tangent))
+        if turned and step > self.min_step:
             return None
         arclength = current.arclength + float(np.linalg.norm(u - current.u))
         return _State(u, tangent, jac_new, run, arclength, self.every_point), states, iterations
@@ -574,7 +587,10 @@ class _Follower:
         (across a grazing contact the Broyden one describes the old contact pattern)."""
         if not self.current.fresh and self.current.run is not None:
             self.stability_at(self.current)
-            self.current.tangent = _tangent(self.current.jacobian, self.current.tangent)
+            tangent = _tangent(self.current.jacobian, self.current.tangent)
+            if not self.every_point and _amplitude_reversed(tangent, self.current.tangent):
+                tangent = -tangent  # past a sharp corner the secant misorients it
+            self.current.tangent = tangent
 
 
 @dataclass(frozen=True)

@@ -8,9 +8,11 @@ is lower. Deterministic: no run length or persistence threshold enters. Where th
 never restabilises (K_PY 1e6 N/m: it stops at a flange grazing; K_PX ≥ 1e7 N/m: it zig-zags
 unstable through grazings), the ramp runs and its lowest persisting cycle (then the next
 higher ones) is followed down to the end of its stable orbits by continuation from that
-attractor, then the next attractor below; if that finds none, or the wagon still hunts below
-the last stable periodic orbits (K_PX 1e7, 3e7), the ramp's own figure is the result
-(``method="ramp"``, the lowest stretch attached).
+attractor, then the next attractor below. If that finds none, the ramp's own figure is the
+result (``method="ramp"``). If the wagon still hunts below the last stable periodic orbits
+(K_PX 1e7, 3e7: quasi-periodic or chaotic flange cycles, which shooting cannot converge),
+that hunting is tracked down by runs of 32 s in steps of 0.5 m/s to where it stops
+(``method="tracking"``, the lowest stretch attached).
 
 ``method="ramp"`` (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
@@ -108,10 +110,10 @@ def critical_speed(
     its fold or at a grazing contact, then the next attractor below, and so on
     (``_fold_from_attractors``; ``bifurcation`` is the lowest stretch, ``origin ==
     "attractor"``, the ramp's branch attached). If no attractor's orbit converges stable,
-    or a run below the lowest stretch still hunts, the result is the ramp's, with
-    ``method="ramp"`` and the lowest stretch (else the partial diagram from the Hopf point)
-    attached: neither an unstable branch nor stable orbits with hunting below them bound
-    the critical speed."""
+    the result is the ramp's (``method="ramp"``, the partial diagram from the Hopf point
+    attached: an unstable branch does not bound the critical speed). If a run below the
+    lowest stretch still hunts, stable orbits do not bound it either: that hunting is
+    followed down by ``track_hunting`` (``method="tracking"``, the stretch attached)."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
     if method == "ramp":
         return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
@@ -132,19 +134,69 @@ def critical_speed(
 def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
                ramp_options: dict[str, float | None]) -> NonlinearCriticalSpeed:
     """The ramp, then the continuation from its cycles (``_fold_from_attractors``). The
-    ramp's own result if that finds no stable stretch (with the branch from the Hopf point)
-    or if the wagon hunts below the lowest one without a stable periodic orbit (with that
-    stretch: its end is then not the critical speed, but it is deterministic)."""
+    ramp's own result if that finds no stable stretch (with the branch from the Hopf point).
+    If the wagon still hunts below the lowest stretch without a stable periodic orbit
+    (quasi-periodic or chaotic flange cycles), that hunting is followed down by a long-run
+    ramp (``track_hunting``): the critical speed is where it stops (``method="tracking"``,
+    the stretch attached as ``bifurcation``, the tracking runs as ``branch``)."""
     seeds: list[Attractor] = []
     ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
-    diagram, bounded = _fold_from_attractors(spec, sorted(seeds, key=lambda seed: seed.speed))
-    if diagram is None or not bounded:
-        shown = hopf_branch if diagram is None else diagram
-        return ramp.model_copy(update={"fold_speed": shown.fold_speed, "bifurcation": shown})
-    return NonlinearCriticalSpeed(
-        critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
-        linear_critical_speed=diagram.hopf_speed, branch=ramp.branch, method="continuation",
-        fold_speed=diagram.fold_speed, bifurcation=diagram)
+    diagram, below = _fold_from_attractors(spec, sorted(seeds, key=lambda seed: seed.speed))
+    if diagram is None:
+        return ramp.model_copy(update={"fold_speed": hopf_branch.fold_speed,
+                                       "bifurcation": hopf_branch})
+    tracked = None if below is None else track_hunting(spec, _end_of(below, below.speed))
+    if tracked is None or tracked.critical_speed is None:  # the hunting below decayed
+        return NonlinearCriticalSpeed(
+            critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
+            linear_critical_speed=diagram.hopf_speed, branch=ramp.branch,
+            method="continuation", fold_speed=diagram.fold_speed, bifurcation=diagram)
+    return tracked.model_copy(update={"fold_speed": diagram.fold_speed,
+                                      "bifurcation": diagram})
+
+
+TRACK_STEP = 0.5
+"""m/s between the runs that follow hunting below the lowest stable periodic orbits."""
+TRACK_DURATION = 32.0
+"""s per run of that tracking (next to where the hunting stops, its transients last tens of
+seconds: at K_PX 1e7 N/m the end moves from 49.43 to 49.50 m/s with 64-s runs)."""
+TRACK_TOLERANCE = 0.05
+"""m/s: the bracket of the speed where the tracked hunting stops is bisected to this."""
+
+
+def track_hunting(spec: FreightWagonSpec, start: Attractor) -> NonlinearCriticalSpeed:
+    """Follow the hunting that ``start`` is on down in speed by a long-run ramp: runs of
+    ``TRACK_DURATION`` s in steps of ``TRACK_STEP`` m/s, each from the end of the last, the
+    last persisting and the first decaying speed bisected to ``TRACK_TOLERANCE``
+    (``ramp_critical_speed`` from ``start`` instead of a release). Used below the lowest
+    stretch of stable periodic orbits where the wagon still hunts on quasi-periodic or
+    chaotic flange cycles, which shooting cannot converge (K_PX 1e7 and 3e7 N/m,
+    docs/validation.md); the steps are small and the runs long so that the ramp stays on
+    that attractor instead of falling onto another.
+
+    Where the tracked hunting stops, the wagon is released ``HOP`` m/s lower from its
+    least-damped mode as at the ramp's start (``settle_on_limit_cycle``); if it hunts there
+    (another attractor: at K_PX 3e7 N/m a 1.6 Hz flange cycle of the carbody's lateral mode
+    below the 2.0 Hz one that stops at 40.70 m/s), that hunting is tracked in turn, at most
+    ``MAX_HOPS`` times. Returns ``method="tracking"``, the runs of every track as
+    ``branch``."""
+    tracked = _long_run_ramp(spec, start)
+    for _ in range(MAX_HOPS):
+        if tracked.critical_speed is None:
+            break
+        release, _ = settle_on_limit_cycle(spec, tracked.critical_speed - HOP)
+        if not _hunts(release):
+            break
+        lower = _long_run_ramp(spec, _end_of(release, release.speed))
+        if lower.critical_speed is None or lower.critical_speed >= tracked.critical_speed:
+            break
+        tracked = lower.model_copy(update={"branch": tracked.branch + lower.branch})
+    return tracked.model_copy(update={"method": "tracking"})
+
+
+def _long_run_ramp(spec: FreightWagonSpec, start: Attractor) -> NonlinearCriticalSpeed:
+    return ramp_critical_speed(spec, speed_step=TRACK_STEP, tolerance=TRACK_TOLERANCE,
+                               duration=TRACK_DURATION, start=start)
 
 
 SEED_SETTLE = 32.0
@@ -188,7 +240,7 @@ def _hunts(run: SimulationResult) -> bool:
 
 
 def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
-                          ) -> tuple[BifurcationDiagram | None, bool]:
+                          ) -> tuple[BifurcationDiagram | None, SimulationResult | None]:
     """The lowest stretch of stable hunting orbits reached from the ramp's cycles.
 
     The branch of the ramp's lowest persisting cycle (or of the next higher ones, if its run
@@ -198,24 +250,24 @@ def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
     contact. A run from that cycle ``HOP`` m/s below the end then looks for the next
     attractor, whose stretch is followed in turn (the stable orbits at K_PX 1e7 form a
     staircase of short stretches, and which ones the ramp visits depends on round-off).
-    Returns (the lowest stretch, or None if no seed gives one; whether it bounds the
-    critical speed: False if the wagon still hunts below it without a stable periodic orbit
-    to follow — K_PX 1e7 below 50.38 m/s; K_PX 3e7 below 40.83 m/s, where it is a
-    modulated, quasi-periodic flange cycle — or if none was seen to decay)."""
+    Returns (the lowest stretch, or None if no seed gives one; the run below it if that
+    still hunts without a stable periodic orbit to follow — K_PX 1e7 below 50.38 m/s;
+    K_PX 3e7 below 40.83 m/s, where it is a modulated, quasi-periodic flange cycle — else
+    None: the run decayed and the stretch's end is the critical speed)."""
     branches = (_stable_branch(spec, seed) for seed in seeds[:SEED_TRIES])
     found = next((branch for branch in branches if branch[0] is not None), None)
     if found is None:
-        return None, False
+        return None, None
     diagram, settled = cast(BifurcationDiagram, found[0]), found[1]
     for _ in range(MAX_HOPS):
         below = _end_of(settled, diagram.critical_speed - HOP)
         lower, run = _stable_branch(spec, below)
         if lower is None:
-            return diagram, not _hunts(run)
+            return diagram, run if _hunts(run) else None
         if lower.critical_speed >= diagram.critical_speed:
-            break
+            return diagram, run
         diagram, settled = lower, run
-    return diagram, False  # no run below the last stretch was seen to decay
+    return diagram, settled  # MAX_HOPS stretches: track the hunting from the last one
 
 
 def _end_of(run: SimulationResult, speed: float) -> Attractor:
@@ -238,6 +290,7 @@ def ramp_critical_speed(
     settle: float = 16.0,
     speed_min: float = 5.0,
     seeds: list[Attractor] | None = None,
+    start: Attractor | None = None,
 ) -> NonlinearCriticalSpeed:
     """Nonlinear critical speed (m/s) and the stable branch of the bifurcation diagram by the
     speed ramp-down.
@@ -246,14 +299,18 @@ def ramp_critical_speed(
     there (``settle_on_limit_cycle``) before the ramp-down. Next to the fold a cycle decays
     slowly, so short runs place the fold too low: for the preset 39.35, 39.51, 39.82, 39.94,
     40.02 m/s with ``duration`` 2, 4, 8, 16, 32 s (default 8 s). Given ``seeds``, the end
-    state of every persisting cycle is appended to it (starts for the continuation).
+    state of every persisting cycle is appended to it (starts for the continuation). Given
+    ``start``, the ramp begins with a run of ``duration`` s from that state at its speed
+    instead of a release from the hunting mode (``track_hunting``).
     """
     seeds = [] if seeds is None else seeds
     linear = linear_critical_speed(spec).critical_speed
-    start = speed_start or (1.15 * linear if linear else None)
-    if start is None:
+    top = start.speed if start else speed_start or (1.15 * linear if linear else None)
+    if top is None:
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear)
-    first, _ = settle_on_limit_cycle(spec, start, duration, settle)
+    first = (simulate(spec, top, duration, initial_state=start.state, initial_mode=start.mode,
+                      window=0.5 * duration) if start
+             else settle_on_limit_cycle(spec, top, duration, settle)[0])
     branch = [_point(first, _cycle(first).persistent)]
     if not _cycle(first).persistent:
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
@@ -274,8 +331,8 @@ def ramp_critical_speed(
         _add_seed(seeds, run)
         return run
 
-    upper, lower = start, None
-    speed = start - speed_step
+    upper, lower = top, None
+    speed = top - speed_step
     while speed >= speed_min:
         run = step(speed)
         if not holds(run):

@@ -38,13 +38,17 @@ class NonlinearCriticalSpeed(BaseModel):
         default_factory=list,
         description="Ramp: visited speeds in decreasing order (empty for the continuation from "
                     "the Hopf point; the ramp whose cycle started the continuation when it "
-                    "started from an attractor)")
-    method: Literal["continuation", "ramp"] = Field(
+                    "started from an attractor; tracking: the long runs below the periodic "
+                    "orbits)")
+    method: Literal["continuation", "tracking", "ramp"] = Field(
         default="ramp", description=(
             "continuation: the fold of the hunting-orbit branch followed from the Hopf point, "
-            "or from the ramp's lowest persisting cycle where that branch never restabilises "
-            "(issue 16); ramp: speed ramp-down simulations from a flange-contact limit "
-            "cycle, then bisection"))
+            "or the end of the stable orbits followed from the ramp's persisting cycles where "
+            "that branch never restabilises (issue 16); tracking: below the lowest stable "
+            "periodic orbits (bifurcation) the wagon still hunts on quasi-periodic or chaotic "
+            "flange cycles, followed down by long runs in small speed steps (branch) to where "
+            "they stop; ramp: speed ramp-down simulations from a flange-contact limit cycle, "
+            "then bisection"))
     fold_speed: float | None = Field(
         default=None, description="Continuation: the fold bounding the stable orbits (where "
                                   "the branch turns up into them from the Hopf point, or "

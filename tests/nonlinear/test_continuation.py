@@ -19,7 +19,12 @@ from solver.nonlinear import (
 )
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
-from solver.nonlinear.critical_speed import hunting_disturbance
+from solver.nonlinear.continuation import Attractor
+from solver.nonlinear.critical_speed import (
+    hunting_disturbance,
+    settle_on_limit_cycle,
+    track_hunting,
+)
 
 
 def _flanging_state(wagon, speed):
@@ -127,3 +132,34 @@ def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(w
     assert abs(trivial - 1.0) < 1e-3
     np.testing.assert_allclose(np.abs(full_multipliers[:6]), np.abs(half_multipliers[:6]),
                                atol=1e-5)  # 1.7e-6
+
+
+@pytest.mark.slow
+def test_secant_continuation_turns_at_a_sharp_flange_fold(wagon):
+    """C_PX 30 kN·s/m, K_PY 3.6e6 N/m: the grazing (0 → 2 flange onsets) and the fold lie
+    0.02 m/s apart (38.84 and 38.825 m/s, every orbit with a full Jacobian). The secant
+    steps of the critical-speed search crossed that corner onto the stable orbits, came back
+    along the unstable ones to the Hopf point (41.08 m/s) and returned it as a supercritical
+    critical speed; the amplitude grows along the branch, so such a reversal is a failed
+    step now (the ramp hunts down to 38.5 m/s)."""
+    result = critical_speed(wagon.with_overrides({"primary.longitudinal_damping": 30e3,
+                                                  "primary.lateral_stiffness": 3.6e6}))
+    assert result.method == "continuation"
+    assert result.fold_speed == pytest.approx(38.825, abs=0.05)
+    assert result.critical_speed < result.linear_critical_speed - 2.0
+
+
+@pytest.mark.slow
+def test_long_runs_from_above_stop_near_the_fold(wagon, preset_fold):
+    """The issue's cross-check against long-run ramps: the preset's hunting, followed down
+    from 46 m/s by 32-s runs in 0.5 m/s steps (``track_hunting``), stops within 0.5 m/s of
+    the continuation's fold (39.97 against 40.41 m/s: the ramp's attractor outlives the
+    symmetric orbit's fold, docs/validation.md)."""
+    run, _ = settle_on_limit_cycle(wagon, 46.0)
+    tracked = track_hunting(wagon, Attractor(run.final_state, run.final_mode, 46.0))
+    assert tracked.method == "tracking"
+    assert tracked.critical_speed == pytest.approx(preset_fold.fold_speed, abs=0.5)
+    above = [point for point in tracked.branch if point.speed >= tracked.critical_speed]
+    below = [point for point in tracked.branch if point.speed < tracked.critical_speed]
+    assert all(point.persistent for point in above) and below
+    assert not any(point.persistent for point in below)

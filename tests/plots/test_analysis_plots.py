@@ -102,10 +102,9 @@ def test_bifurcation_diagram_renders(units):
     assert render(figure, "png").startswith(b"\x89PNG")
 
 
-def test_bifurcation_diagram_from_an_attractor_renders():
-    """Rendering only: a branch followed down from a ramp's cycle until it loses stability
-    at a grazing (no fold), like K_PX 3e7 N/m (hand-built; the solver's run takes minutes)."""
-    from app.plots.bifurcation import bifurcation_figure
+def _attractor_diagram():
+    """A branch followed down from a ramp's cycle until it loses stability at a grazing (no
+    fold), like K_PX 3e7 N/m (hand-built; the solver's run takes minutes)."""
     from solver.nonlinear import BifurcationDiagram
 
     def orbit(speed, stable, onsets):
@@ -114,10 +113,34 @@ def test_bifurcation_diagram_from_an_attractor_renders():
                 "multipliers": None, "trivial_multiplier_error": 1e-6, "residual": 1e-7,
                 "flange_onsets": onsets, "arclength": 41.2 - speed}
 
-    diagram = BifurcationDiagram(
+    return BifurcationDiagram(
         hopf_speed=83.6, hopf_frequency=4.5, folds=[], grazing=[40.82], critical_speed=40.83,
         fold_speed=None, stopped="critical speed found", origin="attractor", full_jacobians=9,
         points=[orbit(41.16, True, 8), orbit(40.83, True, 8), orbit(40.81, False, 6)])
-    figure = bifurcation_figure(diagram)
+
+
+def test_bifurcation_diagram_from_an_attractor_renders():
+    """Rendering only: the attractor's branch, titled by the ramp's cycle it starts from."""
+    from app.plots.bifurcation import bifurcation_figure
+
+    figure = bifurcation_figure(_attractor_diagram())
     assert "ramp's cycle at 41.16" in figure.axes[0].get_title()
+    assert render(figure, "png").startswith(b"\x89PNG")
+
+
+def test_tracking_result_shows_the_long_runs_below_the_orbits():
+    """A tracking result: the orbit stretch plus the long runs below it and where the hunting
+    stops (hand-built like K_PX 3e7 N/m)."""
+    from solver.nonlinear import NonlinearCriticalSpeed
+
+    result = NonlinearCriticalSpeed(
+        critical_speed=40.70, linear_critical_speed=83.6, method="tracking",
+        fold_speed=None, bifurcation=_attractor_diagram(), branch=[
+            {"speed": v, "amplitude": a, "frequency": 2.0, "persistent": p,
+             "flange_contacts": 400}
+            for v, a, p in [(40.73, 0.00817, True), (40.70, 0.00817, True),
+                            (40.66, 0.0014, False), (40.23, 0.0001, False)]])
+    figure = analysis_plots(result, "si")["bifurcation"].draw()
+    labels = figure.axes[0].get_legend_handles_labels()[1]
+    assert "hunting stops 40.70 m/s" in labels and "decayed (long runs)" in labels
     assert render(figure, "png").startswith(b"\x89PNG")
