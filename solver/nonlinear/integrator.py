@@ -349,6 +349,87 @@ def integrate_logged(x0, mode0, p, duration, sample_times, rtol, atol, max_step,
 
 
 @njit(cache=True)
+def _switch(mode, code):
+    """Apply a logged event code (wheel + 8 kind) to the contact modes."""
+    wheel, kind = code % 8, code // 8
+    mode[wheel] = 1 if kind == model.ONSET else 0
+
+
+@njit(cache=True)
+def _replayed_step(x, f, g, h, jac, lu, order, p, mode, code):
+    """One logged step of a replayed start: (x, f, g, time advanced, same event as the log).
+    After an event x is the state at the event and f, g are stale (the modes switch)."""
+    x_new, _ = _rosenbrock_step(x, f, h, jac, lu, order, p, mode)
+    f_new, g_new = model.derivatives_and_margins(x_new, p, mode)
+    theta, wheel, kind = _first_crossing(g, g_new, x, f, x_new, f_new, h, p, mode,
+                                         ROOT_TOLERANCE_REPLAY)
+    if (wheel + 8 * kind if wheel >= 0 else -1) != code:
+        return x, f, g, 0.0, False
+    if wheel >= 0:
+        return _hermite(x, f, x_new, f_new, h, theta), f, g, theta * h, True
+    return x_new, f_new, g_new, h, True
+
+
+@njit(cache=True)
+def replay_batch(starts, mode0, p, duration, step_log, n_steps, refresh_log):
+    """``replay`` of each row of ``starts`` (n × 42), all in lockstep on the logged grid.
+
+    The Jacobians J (at the logged states, in the logged modes) and the LU factors of
+    I − hγJ for each step size are those of the logged event sequence, the same for every
+    start that keeps it: they are evaluated once per refresh and once per distinct h, not once
+    per start. A start whose events differ from the log is stopped (EVENTS_CHANGED) and its
+    row is not advanced further; the starts that keep the log's events have had exactly the
+    Jacobians and factors a lone ``replay`` computes. The last step ends each start at
+    ``duration`` (its own h, since its event instants are its own). Returns (final states,
+    final modes of the logged sequence, status per start).
+    """
+    n = starts.shape[0]
+    xs = starts.copy()
+    fs = np.empty_like(starts)
+    gs = np.empty((n, 3, S.N_RAILS))
+    times = np.zeros(n)
+    status = np.full(n, FINISHED, dtype=np.int64)
+    mode = mode0.copy()
+    for j in range(n):
+        fs[j], gs[j] = model.derivatives_and_margins(xs[j], p, mode)
+        if not np.all(np.isfinite(fs[j])):
+            status[j] = NOT_FINITE
+    jac = model.jacobian(refresh_log[0], p, mode, JACOBIAN_STEP)
+    base = jac.copy()
+    _add_contact_blocks(base, refresh_log[0], p, mode, np.arange(S.N_WHEELSETS), -1.0)
+    used = 1
+    factored_h = -1.0
+    for k in range(n_steps):
+        code = int(step_log[k, 1])
+        for j in range(n):
+            if status[j] != FINISHED:
+                continue
+            h = step_log[k, 0] if k < n_steps - 1 else duration - times[j]
+            if h <= 0.0:
+                status[j] = EVENTS_CHANGED
+                continue
+            if h != factored_h:
+                lu, order = _iteration_matrix(jac, h)
+                factored_h = h
+            xs[j], fs[j], gs[j], advanced, same = _replayed_step(
+                xs[j], fs[j], gs[j], h, jac, lu, order, p, mode, code)
+            times[j] += advanced
+            if not same:
+                status[j] = EVENTS_CHANGED
+        if code >= 0:
+            _switch(mode, code)
+        refreshes = int(step_log[k, 2])
+        if refreshes:
+            used += refreshes
+            jac, factored_h = _refreshed(base, refresh_log[used - 1], p, mode), -1.0
+        if code >= 0:
+            for j in range(n):
+                if status[j] == FINISHED:
+                    fs[j], gs[j] = model.derivatives_and_margins(xs[j], p, mode)
+    return xs, mode, status
+
+
+@njit(cache=True)
 def replay(x0, mode0, p, duration, step_log, n_steps, refresh_log):
     """Integrate from ``x0`` with the steps of a logged run (``integrate_logged``) instead of
     step-size control: the same step sizes, the same Jacobians J (evaluated at the logged
@@ -359,41 +440,8 @@ def replay(x0, mode0, p, duration, step_log, n_steps, refresh_log):
     differentiation, Bock 1981), free of the step-control noise that differences of two
     adaptive runs carry. Returns (final state, final modes, status): FINISHED, or
     EVENTS_CHANGED when the events differ from the log (a grazing contact), NOT_FINITE.
+    ``replay_batch`` of the one start.
     """
-    x = x0.copy()
-    mode = mode0.copy()
-    t = 0.0
-    f, g = model.derivatives_and_margins(x, p, mode)
-    if not np.all(np.isfinite(f)):
-        return x, mode, NOT_FINITE
-    jac = model.jacobian(refresh_log[0], p, mode, JACOBIAN_STEP)
-    base = jac.copy()
-    _add_contact_blocks(base, refresh_log[0], p, mode, np.arange(S.N_WHEELSETS), -1.0)
-    used = 1
-    factored_h = -1.0
-    for k in range(n_steps):
-        h = step_log[k, 0] if k < n_steps - 1 else duration - t
-        if h <= 0.0:
-            return x, mode, EVENTS_CHANGED
-        if h != factored_h:
-            lu, order = _iteration_matrix(jac, h)
-            factored_h = h
-        x_new, _ = _rosenbrock_step(x, f, h, jac, lu, order, p, mode)
-        f_new, g_new = model.derivatives_and_margins(x_new, p, mode)
-        theta, wheel, kind = _first_crossing(g, g_new, x, f, x_new, f_new, h, p, mode,
-                                             ROOT_TOLERANCE_REPLAY)
-        if (wheel + 8 * kind if wheel >= 0 else -1) != int(step_log[k, 1]):
-            return x, mode, EVENTS_CHANGED
-        if wheel >= 0:
-            x = _hermite(x, f, x_new, f_new, h, theta)
-            t += theta * h
-            mode[wheel] = 1 if kind == model.ONSET else 0
-        else:
-            x, t, f, g = x_new, t + h, f_new, g_new
-        refreshes = int(step_log[k, 2])
-        if refreshes:
-            used += refreshes
-            jac, factored_h = _refreshed(base, refresh_log[used - 1], p, mode), -1.0
-        if wheel >= 0:
-            f, g = model.derivatives_and_margins(x, p, mode)
-    return x, mode, FINISHED
+    ends, mode, status = replay_batch(x0.reshape(1, -1), mode0, p, duration, step_log,
+                                      n_steps, refresh_log)
+    return ends[0], mode, status[0]

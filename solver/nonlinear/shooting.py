@@ -169,22 +169,34 @@ def replayed(run: HalfPeriod, x0: np.ndarray, p: np.ndarray, period: float) -> H
                       run.refresh_log, run.onsets, run.symmetric)
 
 
-def _replayed_end(run: HalfPeriod, x0: np.ndarray, p: np.ndarray, period: float
-                  ) -> tuple[np.ndarray, bool]:
-    end, mode, status = integrator.replay(x0, run.mode, p, duration(period, run.symmetric),
-                                          run.step_log, run.n_steps, run.refresh_log)
-    return end, status == integrator.FINISHED and np.array_equal(mode, run.end_mode)
+def _replayed_ends(run: HalfPeriod, starts: np.ndarray, p: np.ndarray, period: float
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """End states of the replays of ``run`` from each row of ``starts`` (one batch, shared
+    Jacobians and LU factors), and whether each kept the run's flange contacts (and with
+    them its modes)."""
+    ends, _, status = integrator.replay_batch(starts, run.mode, p,
+                                              duration(period, run.symmetric),
+                                              run.step_log, run.n_steps, run.refresh_log)
+    same: np.ndarray = status == integrator.FINISHED
+    return ends, same
 
 
-def _difference(run: HalfPeriod, p: np.ndarray, period: float, base: np.ndarray,
-                start: np.ndarray, step: np.ndarray, params: np.ndarray) -> np.ndarray:
-    """(end(start + step) − base)/step along ``step``, or backwards if the events change."""
-    size = np.max(np.abs(step))
+def _differences(run: HalfPeriod, p: np.ndarray, period: float, base: np.ndarray,
+                 offsets: np.ndarray, params_step: np.ndarray, sizes: np.ndarray
+                 ) -> np.ndarray:
+    """Rows (H̃(x₀ + σ offsets_k; p + σ params_step) − base)/(σ sizes_k) of the unreflected
+    map H̃, forwards (σ = 1), or backwards (σ = −1) for the rows whose flange contacts change
+    forwards."""
+    rows = np.empty_like(offsets)
+    pending = np.arange(offsets.shape[0])
     for sign in (1.0, -1.0):
-        end, same = _replayed_end(run, start + sign * step, params, period)
-        if same:
-            result: np.ndarray = (end - base) / (sign * size)
-            return result
+        ends, same = _replayed_ends(run, run.start + sign * offsets[pending],
+                                    p + sign * params_step, period)
+        done = pending[same]
+        rows[done] = (ends[same] - base) / (sign * sizes[done, None])
+        pending = pending[~same]
+        if pending.size == 0:
+            return rows
     raise ShootingError("the flange contacts change within a difference step both ways "
                         "(the orbit grazes a flange)")
 
@@ -192,27 +204,23 @@ def _difference(run: HalfPeriod, p: np.ndarray, period: float, base: np.ndarray,
 def map_jacobian(run: HalfPeriod, p: np.ndarray, period: float, scale: np.ndarray,
                  speed_scale: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Derivatives of H at the run's start, scaled (state k in units of ``scale[k]``, speed in
-    ``speed_scale``): (∂H/∂x₀ 42 × 42, ∂H/∂T per unit of T 42, ∂H/∂V 42)."""
-    base, same = _replayed_end(run, run.start, p, period)
-    if not same:
+    ``speed_scale``): (∂H/∂x₀ 42 × 42, ∂H/∂T per unit of T 42, ∂H/∂V 42).
+
+    The 42 state columns are one ``replay_batch`` (same p, same logged Jacobians); the speed
+    column changes p and so its Jacobians, and is a replay of its own."""
+    ends, same = _replayed_ends(run, run.start[None, :], p, period)
+    if not same[0]:
         raise ShootingError("the replay of the nominal run changed its flange contacts")
-    states = np.empty((S.N_STATES, S.N_STATES))
-    for k in range(S.N_STATES):
-        step = np.zeros(S.N_STATES)
-        step[k] = DIFFERENCE_STEP * scale[k]
-        states[:, k] = run.closing(_difference(run, p, period, base, run.start, step,
-                                               p)) * scale[k]
-    faster = p.copy()
+    base = ends[0]
+    steps = DIFFERENCE_STEP * scale
+    rows = _differences(run, p, period, base, np.diag(steps), np.zeros_like(p), steps)
+    states = np.array([run.closing(row) for row in rows]).T * scale
     delta_v = DIFFERENCE_STEP * speed_scale
-    faster[P.SPEED] += delta_v
-    end, same = _replayed_end(run, run.start, faster, period)
-    if not same:
-        faster[P.SPEED] -= 2.0 * delta_v
-        end, same = _replayed_end(run, run.start, faster, period)
-        delta_v = -delta_v
-        if not same:
-            raise ShootingError("the flange contacts change within a speed difference step")
-    speed = run.closing(end - base) / delta_v * speed_scale
+    params_step = np.zeros_like(p)
+    params_step[P.SPEED] = delta_v
+    row = _differences(run, p, period, base, np.zeros((1, S.N_STATES)), params_step,
+                       np.array([delta_v]))[0]
+    speed = run.closing(row) * speed_scale
     rate = duration(1.0, run.symmetric) * run.closing(model.derivatives(run.end, p,
                                                                         run.end_mode))
     return states / scale[:, None], rate / scale, speed / scale
