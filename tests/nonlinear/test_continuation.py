@@ -127,3 +127,39 @@ def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(w
     assert abs(trivial - 1.0) < 1e-3
     np.testing.assert_allclose(np.abs(full_multipliers[:6]), np.abs(half_multipliers[:6]),
                                atol=1e-5)  # 1.7e-6
+
+
+def _column_by_column(run, p, period, step):
+    """∂H/∂x₀ by one ``integrator.replay`` per column (forwards, else backwards), and the
+    columns that went backwards."""
+    args = (run.mode, p, 0.5 * period, run.step_log, run.n_steps, run.refresh_log)
+    base = integrator.replay(run.start, *args)[0]
+    columns, backwards = [], []
+    for k in range(S.N_STATES):
+        for sign in (1.0, -1.0):
+            end, _, status = integrator.replay(run.start + sign * step * np.eye(S.N_STATES)[k],
+                                               *args)
+            if status == integrator.FINISHED:
+                break
+            backwards.append(k)
+        columns.append(shooting.reflect(end - base) / (sign * step))
+    return np.array(columns).T, backwards
+
+
+def test_batched_jacobian_is_the_column_by_column_one(wagon):
+    """0.2 s of hunting at 45 m/s through two flange contacts (onset and release of wheels 1
+    and 3): the state columns of ``map_jacobian`` share the logged Jacobians and LU factors
+    in one ``replay_batch``; each column must be what its own replay gives. The 5e-7 steps
+    change the events forwards in some columns (0 among them, the first of the batch), which
+    are stopped and differenced backwards in a second batch."""
+    p = P.pack(wagon, 45.0)
+    x = hunting_disturbance(wagon, 45.0)
+    run = shooting.half_period(x, np.zeros(S.N_RAILS, dtype=np.int64), p, 0.4, 1e-6, 1e-11,
+                               5e-3)
+    assert run.onsets == 2
+    scale = np.full(S.N_STATES, 5e-7 / shooting.DIFFERENCE_STEP)
+    batched = shooting.map_jacobian(run, p, 0.4, scale, 1.0)[0]
+    reference, backwards = _column_by_column(run, p, 0.4, 5e-7)
+    assert 0 in backwards and len(backwards) < S.N_STATES
+    np.testing.assert_allclose(batched, reference, rtol=0,
+                               atol=1e-13 * np.max(np.abs(reference)))
