@@ -24,7 +24,9 @@ and not of the variational equations (which need the exact ∂f/∂x at every st
 — a 42-column finite-difference Jacobian of the contact per stage, ≈100 right-hand sides per
 step — and a saltation matrix at each flange transition; the replayed differences include the
 saltation automatically because the event instants are re-located in every perturbed run).
-∂r/∂T = R f(x(T/2))/2 is exact.
+∂r/∂T = R f(x(T/2))/2 is exact. The 42 state columns replay as one batch
+(``integrator.replay_batch``): same p, so the same logged Jacobians and LU factors, evaluated
+once.
 
 Flange transitions are part of the orbit: the nominal run's event sequence is the orbit's
 contact pattern. A perturbation that changes it (a contact grazing within the difference
