@@ -6,10 +6,14 @@ folds); tests/nonlinear/test_continuation.py covers the default method.
 """
 
 import importlib
+from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 from solver.nonlinear import LinearStability, critical_speed, linear_critical_speed
+from solver.nonlinear.continuation import Attractor
+from solver.nonlinear.result import BranchPoint, NonlinearCriticalSpeed
 
 
 def _nonlinear(spec, **overrides):
@@ -116,3 +120,38 @@ def test_ramp_from_an_explicit_start_on_a_linearly_stable_wagon(wagon, monkeypat
     assert 37.0 < result.critical_speed < 42.0
     decaying = [b for b in result.branch if not b.persistent]
     assert decaying and max(b.speed for b in decaying) < result.critical_speed
+
+
+def test_tracking_hops_to_an_attractor_released_below_where_the_hunting_stops(monkeypatch):
+    """``track_hunting``'s control flow with the simulations replaced (the real case, K_PX
+    3e7 N/m, takes minutes: the 2.0 Hz hunting stops at 40.70 m/s, a release 0.1 m/s below
+    hunts on a 1.6 Hz cycle that stops at 26.28): where a tracked hunting stops, a release
+    0.1 m/s lower that hunts is tracked in turn, the runs of both are kept, and a release
+    that does not hunt ends the search."""
+    module = importlib.import_module("solver.nonlinear.critical_speed")
+    ends = {40.73: 40.70, 40.60: 26.28}
+    released = []
+
+    def long_run_ramp(spec, start):
+        end = ends[round(start.speed, 2)]
+        branch = [BranchPoint(speed=v, amplitude=0.008 if v >= end else 1e-6, frequency=2.0,
+                              persistent=v >= end, flange_contacts=1)
+                  for v in (start.speed, end, end - 0.03)]
+        return NonlinearCriticalSpeed(critical_speed=end, linear_critical_speed=83.6,
+                                      branch=branch)
+
+    def release(spec, speed):
+        released.append(round(speed, 2))
+        hunting = speed > 30.0
+        run = SimpleNamespace(speed=speed, final_state=np.zeros(1), final_mode=np.zeros(1),
+                              climbed=False, limit_cycle=SimpleNamespace(persistent=hunting))
+        return run, 2.0
+
+    monkeypatch.setattr(module, "_long_run_ramp", long_run_ramp)
+    monkeypatch.setattr(module, "settle_on_limit_cycle", release)
+    start = Attractor(np.zeros(1), np.zeros(1), 40.73)
+    result = module.track_hunting(None, start)
+    assert result.method == "tracking" and result.critical_speed == 26.28
+    assert released == [40.6, 26.18]
+    assert [point.speed for point in result.branch][:3] == [40.73, 40.70, 40.67]
+    assert len(result.branch) == 6
