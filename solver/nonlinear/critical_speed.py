@@ -8,11 +8,12 @@ is lower. Deterministic: no run length or persistence threshold enters. Where th
 never restabilises (K_PY 1e6 N/m: it stops at a flange grazing; K_PX ≥ 1e7 N/m: it zig-zags
 unstable through grazings), the ramp runs and its lowest persisting cycle (then the next
 higher ones) is followed down to the end of its stable orbits by continuation from that
-attractor, then the next attractor below. If that finds none, the ramp's own figure is the
-result (``method="ramp"``). If the wagon still hunts below the last stable periodic orbits
-(K_PX 1e7, 3e7: quasi-periodic or chaotic flange cycles, which shooting cannot converge),
-that hunting is tracked down by runs of 32 s in steps of 0.5 m/s to where it stops
-(``method="tracking"``, the lowest stretch attached).
+attractor, then the next attractor below. If that finds none, the hunting of the ramp's
+lowest persisting cycle is tracked as below, and only if none persists is the ramp's own
+figure the result (``method="ramp"``). If the wagon still hunts below the last stable
+periodic orbits (K_PX 1e7, 3e7: quasi-periodic or chaotic flange cycles, which shooting
+cannot converge), that hunting is tracked down by runs of 32 s in steps of 0.5 m/s to where
+it stops (``method="tracking"``, the lowest stretch attached).
 
 ``method="ramp"`` (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
@@ -110,8 +111,9 @@ def critical_speed(
     its fold or at a grazing contact, then the next attractor below, and so on
     (``_fold_from_attractors``; ``bifurcation`` is the lowest stretch, ``origin ==
     "attractor"``, the ramp's branch attached). If no attractor's orbit converges stable,
-    the result is the ramp's (``method="ramp"``, the partial diagram from the Hopf point
-    attached: an unstable branch does not bound the critical speed). If a run below the
+    the lowest of the ramp's cycles that persists is tracked (``method="tracking"``), else
+    the result is the ramp's (``method="ramp"``); both with the partial diagram from the
+    Hopf point attached (an unstable branch does not bound the critical speed). If a run below the
     lowest stretch still hunts, stable orbits do not bound it either: that hunting is
     followed down by ``track_hunting`` (``method="tracking"``, the stretch attached)."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
@@ -133,18 +135,22 @@ def critical_speed(
 
 def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
                ramp_options: dict[str, float | None]) -> NonlinearCriticalSpeed:
-    """The ramp, then the continuation from its cycles (``_fold_from_attractors``). The
-    ramp's own result if that finds no stable stretch (with the branch from the Hopf point).
-    If the wagon still hunts below the lowest stretch without a stable periodic orbit
+    """The ramp, then the continuation from its cycles (``_fold_from_attractors``). If the
+    wagon still hunts below the lowest stretch without a stable periodic orbit
     (quasi-periodic or chaotic flange cycles), that hunting is followed down by a long-run
     ramp (``track_hunting``): the critical speed is where it stops (``method="tracking"``,
-    the stretch attached as ``bifurcation``, the tracking runs as ``branch``)."""
+    the stretch attached as ``bifurcation``, the tracking runs as ``branch``). Without a
+    stretch, the hunting of the lowest of the ramp's cycles that persists is tracked the same
+    way (``_track_from_seeds``, the branch from the Hopf point attached), else the ramp's
+    own result stands."""
     seeds: list[Attractor] = []
     ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
-    diagram, below = _fold_from_attractors(spec, sorted(seeds, key=lambda seed: seed.speed))
+    seeds.sort(key=lambda seed: seed.speed)
+    diagram, below = _fold_from_attractors(spec, seeds)
     if diagram is None:
-        return ramp.model_copy(update={"fold_speed": hopf_branch.fold_speed,
-                                       "bifurcation": hopf_branch})
+        tracked = _track_from_seeds(spec, seeds)
+        shown = {"fold_speed": hopf_branch.fold_speed, "bifurcation": hopf_branch}
+        return (ramp if tracked is None else tracked).model_copy(update=shown)
     tracked = None if below is None else track_hunting(spec, _end_of(below, below.speed))
     if tracked is None or tracked.critical_speed is None:  # the hunting below decayed
         return NonlinearCriticalSpeed(
@@ -192,6 +198,15 @@ def track_hunting(spec: FreightWagonSpec, start: Attractor) -> NonlinearCritical
             break
         tracked = lower.model_copy(update={"branch": tracked.branch + lower.branch})
     return tracked.model_copy(update={"method": "tracking"})
+
+
+def _track_from_seeds(spec: FreightWagonSpec, seeds: list[Attractor]
+                      ) -> NonlinearCriticalSpeed | None:
+    """``track_hunting`` from the lowest of the ramp's cycles whose hunting persists over a
+    first long run (next to the 8-s ramp's end a slowly decaying run passes for a cycle:
+    C_PX 10 kN·s/m, K_PX 1e7 N/m, where no stable periodic orbit converges), or None."""
+    tracks = (track_hunting(spec, seed) for seed in seeds)
+    return next((track for track in tracks if track.critical_speed is not None), None)
 
 
 def _long_run_ramp(spec: FreightWagonSpec, start: Attractor) -> NonlinearCriticalSpeed:

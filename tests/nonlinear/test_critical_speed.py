@@ -155,3 +155,24 @@ def test_tracking_hops_to_an_attractor_released_below_where_the_hunting_stops(mo
     assert released == [40.6, 26.18]
     assert [point.speed for point in result.branch][:3] == [40.73, 40.70, 40.67]
     assert len(result.branch) == 6
+
+
+def test_without_a_stable_stretch_the_lowest_persisting_cycle_is_tracked(monkeypatch):
+    """No attractor's orbit converges stable (C_PX 10 kN·s/m, K_PX 1e7 N/m): the ramp's
+    cycles are tracked from the lowest up, skipping those whose hunting does not outlast a
+    first long run (the 8-s ramp's lowest, 50.21 m/s, decays over 32 s; 50.52 persists)."""
+    module = importlib.import_module("solver.nonlinear.critical_speed")
+    tried = []
+
+    def track(spec, start):
+        tried.append(start.speed)
+        end = None if start.speed < 50.5 else start.speed
+        return NonlinearCriticalSpeed(critical_speed=end, linear_critical_speed=76.0,
+                                      method="tracking")
+
+    monkeypatch.setattr(module, "track_hunting", track)
+    seeds = [Attractor(np.zeros(1), np.zeros(1), v) for v in (50.21, 50.52, 52.71)]
+    result = module._track_from_seeds(None, seeds)
+    assert result.critical_speed == 50.52 and tried == [50.21, 50.52]
+    monkeypatch.setattr(module, "track_hunting", lambda spec, start: track(spec, seeds[0]))
+    assert module._track_from_seeds(None, seeds) is None
