@@ -25,7 +25,7 @@ lint: setup
 # Both use every core (pytest-xdist); --dist loadfile keeps a test file on one worker, so the
 # module-scoped live servers start once per file.
 test: setup lint
-	$(PY) -m pytest -q -n auto --dist loadfile
+	$(PY) -m pytest -q -n auto --dist loadfile --durations=15
 
 # The unmarked tests only (no slow, no postgres): the quick loop while editing.
 test-fast: setup

@@ -472,14 +472,18 @@ class _Tracer:
         return min((speed for speed, _ in self.lower_folds), default=None)
 
     def critical_speed_known(self) -> bool:
-        """True once the branch has turned up at a fold into stable orbits, or (no fold yet)
-        risen stable ``SUPERCRITICAL_MARGIN`` above a supercritical Hopf point; from an
-        attractor, once an orbit is unstable after stable ones (at a fold, or where a flange
-        grazing or another bifurcation ends the stable stretch without one)."""
-        if self.lower_folds:
-            return True
+        """True once the branch has turned up at a fold into stable flange-contact orbits, or
+        (no fold yet) risen stable ``SUPERCRITICAL_MARGIN`` above a supercritical Hopf
+        point; from an attractor, once an orbit is unstable after stable ones (at a fold, or
+        where a flange grazing or another bifurcation ends the stable stretch without one).
+        A fold into stable tread-contact orbits does not end the search: at C_PX 60-100
+        kN·s/m, K_PX 1e7 N/m the branch turns up into stable small cycles 0.04 m/s below the
+        Hopf point (67.6 m/s) while the wagon hunts on flange cycles down to ≈47 m/s."""
         if self.from_attractor:
-            return self.points[-1].stable is False and self.stable_seen()
+            return bool(self.lower_folds) or (self.points[-1].stable is False
+                                               and self.stable_seen())
+        if any(self.points[index].flange_onsets > 0 for _, index in self.lower_folds):
+            return True
         return (not self.folds and bool(self.points[0].stable)
                 and self.points[-1].speed >= self.family.hopf_speed + SUPERCRITICAL_MARGIN)
 

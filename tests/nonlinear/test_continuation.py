@@ -6,6 +6,8 @@ trivial Floquet multiplier 1, the orbit residual below tolerance, and the fold a
 ramp-down and under 1e-12 perturbations of the spec.
 """
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
@@ -199,3 +201,26 @@ def test_batched_jacobian_is_the_column_by_column_one(wagon):
     assert 0 in backwards and len(backwards) < S.N_STATES
     np.testing.assert_allclose(batched, reference, rtol=0,
                                atol=1e-13 * np.max(np.abs(reference)))
+
+
+def test_a_fold_into_stable_tread_cycles_does_not_end_the_search():
+    """From the Hopf point the search stops at a fold into stable flange-contact orbits, not
+    at one into stable tread-contact cycles: at C_PX 60-100 kN·s/m, K_PX 1e7 N/m the branch
+    turns up into stable small cycles just below the Hopf point (67.6 m/s) while the wagon
+    hunts on flange cycles 20 m/s lower. From an attractor, a fold ends the stretch."""
+    def orbit(speed, onsets):
+        return continuation.OrbitPoint(
+            speed=speed, period=0.3, amplitude=1e-3, amplitudes={}, stable=True,
+            largest_multiplier=0.99, multipliers=None, trivial_multiplier_error=1e-6,
+            residual=1e-7, flange_onsets=onsets, arclength=0.0)
+
+    tracer = continuation._Tracer(SimpleNamespace(hopf_speed=67.6), secant=True)
+    tracer.points = [orbit(67.58, 0), orbit(67.56, 0), orbit(67.57, 0)]
+    tracer.folds = [continuation.Fold(speed=67.56, amplitude=1e-3, stable_side=True)]
+    tracer.lower_folds = [(67.56, 2)]
+    assert not tracer.critical_speed_known()
+    tracer.points[2] = orbit(67.57, 2)
+    assert tracer.critical_speed_known()
+    tracer.points[2] = orbit(67.57, 0)
+    tracer.from_attractor = True
+    assert tracer.critical_speed_known()
