@@ -12,11 +12,11 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 LBF_PER_FT = 4.4482216152605 / 0.3048
 
 
-def run_reduced(name: str, tmp_path: Path, keep: dict[int, int]) -> list[dict]:
-    """Run examples/NAME.json with axis i cut to its first keep[i] values; CSV rows."""
+def run_reduced(name: str, tmp_path: Path, keep: dict[int, slice]) -> list[dict]:
+    """Run examples/NAME.json with axis i cut to the values keep[i]; CSV rows."""
     study = json.loads((EXAMPLES / f"{name}.json").read_text())
-    for index, count in keep.items():
-        study["axes"][index]["values"] = study["axes"][index]["values"][:count]
+    for index, values in keep.items():
+        study["axes"][index]["values"] = study["axes"][index]["values"][values]
     file = tmp_path / f"{name}.json"
     file.write_text(json.dumps(study))
     out = tmp_path / name
@@ -38,14 +38,14 @@ def test_every_example_is_a_valid_study_file():
 
 
 def test_table_5_1_conventional_reduced(tmp_path):
-    rows = run_reduced("table-5-1-conventional", tmp_path, {0: 2})
+    rows = run_reduced("table-5-1-conventional", tmp_path, {0: slice(2)})
     solved = [float(r["primary.longitudinal_stiffness [N/m]"]) / LBF_PER_FT for r in rows]
     assert solved == pytest.approx([8.5e4, 1.08e5], rel=0.03)
 
 
 @pytest.mark.slow
 def test_table_5_3_conventional_reduced(tmp_path):
-    rows = run_reduced("table-5-3-conventional", tmp_path, {0: 1, 1: 3})
+    rows = run_reduced("table-5-3-conventional", tmp_path, {0: slice(1), 1: slice(3)})
     work = [float(r["flanging_wheel_work [N]"]) for r in rows]
     assert work == sorted(work)  # work grows with curvature (2.5°, 5°, 10°)
     assert rows[0]["critical_speed [m/s]"] == rows[1]["critical_speed [m/s]"]
@@ -62,14 +62,16 @@ def test_table_5_5_forced_steering_dissipates_less_than_conventional(tmp_path):
 
 @pytest.mark.slow
 def test_kanoje_fig_1b_reduced_matches_the_python_api(tmp_path):
-    """One point of the Fig. 1(b) sweep (K_py 1e6 N/m) through `raildyn study` is the
-    nonlinear critical speed of solver.nonlinear for the same wagon."""
+    """One point of the Fig. 1(b) sweep (K_py 3.6e6 N/m: its fold is found from the Hopf
+    point in seconds, where K_py 1e6 takes the attractor path, ~100 s twice) through
+    `raildyn study` is the nonlinear critical speed of solver.nonlinear for the same
+    wagon."""
     from solver import presets
     from solver.nonlinear import critical_speed
 
-    (row,) = run_reduced("kanoje-fig-1b", tmp_path, {0: 1, 1: 1})
+    (row,) = run_reduced("kanoje-fig-1b", tmp_path, {0: slice(1, 2), 1: slice(1)})
     wagon = presets.load("indian-freight-empty").with_overrides({
-        "primary.longitudinal_damping": 3.6e4, "primary.lateral_stiffness": 1e6})
+        "primary.longitudinal_damping": 3.6e4, "primary.lateral_stiffness": 3.6e6})
     expected = critical_speed(wagon).critical_speed
     assert float(row["critical_speed [m/s]"]) == pytest.approx(expected, rel=1e-9)
 
