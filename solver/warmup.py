@@ -31,8 +31,9 @@ def _curving() -> None:
 
 
 def _wagon() -> None:
-    """The wagon's integrator with flange events, and the logged/replayed half-period map
-    of the continuation's shooting."""
+    """The wagon's integrator with flange events, the logged/replayed half-period map of
+    the continuation's shooting and its contact-mode check (with these, a fresh process's
+    first ``critical_speed`` compiles nothing: checked with ``NUMBA_DEBUG_CACHE=1``)."""
     wagon = presets.load("indian-freight-empty")
     assert isinstance(wagon, FreightWagonSpec)
     simulate(wagon, 40.0, duration=0.05)
@@ -41,6 +42,7 @@ def _wagon() -> None:
     mode = np.zeros(S.N_RAILS, dtype=np.int64)
     run = shooting.half_period(x0, mode, p, 0.02, 1e-6, 1e-9, 1e-3)
     shooting.replayed(run, x0, p, 0.02)
+    shooting.consistent_mode(x0, p, mode)
 
 
 def main() -> None:

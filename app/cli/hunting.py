@@ -54,8 +54,8 @@ def hunting(
     critical_speed: Annotated[bool, typer.Option(
         "--critical-speed", help="Find the nonlinear critical speed instead")] = False,
     method: Annotated[str, typer.Option(
-        help="Critical speed by 'continuation' (fold of the orbit branch; hunting below "
-             "it tracked by long runs where it is not periodic) or 'ramp'")
+        help="Critical speed by 'continuation' (fold of the orbit branch; hunting that "
+             "persists below it tracked down by long runs) or 'ramp'")
     ] = "continuation",
     bifurcation: Annotated[bool, typer.Option(
         "--bifurcation", help="Follow the hunting orbits from the Hopf point (diagram)")] = False,

@@ -13,7 +13,10 @@ lowest persisting cycle is tracked as below, and only if none persists is the ra
 figure the result (``method="ramp"``). If the wagon still hunts below the last stable
 periodic orbits (K_PX 1e7, 3e7: quasi-periodic or chaotic flange cycles, which shooting
 cannot converge), that hunting is tracked down by runs of 32 s in steps of 0.5 m/s to where
-it stops (``method="tracking"``, the lowest stretch attached).
+it stops (``method="tracking"``, the lowest stretch attached). So is the ramp's hunting
+where a fold was found from the Hopf point: tracked from the lowest of its cycles that
+persists over a 32-s run, it can outlive that fold (preset: fold 40.41 m/s, the hunting
+stops at 39.98), and the critical speed is the lowest speed of sustained hunting.
 
 ``method="ramp"`` (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
@@ -115,7 +118,13 @@ def critical_speed(
     the result is the ramp's (``method="ramp"``); both with the partial diagram from the
     Hopf point attached (an unstable branch does not bound the critical speed). If a run below the
     lowest stretch still hunts, stable orbits do not bound it either: that hunting is
-    followed down by ``track_hunting`` (``method="tracking"``, the stretch attached)."""
+    followed down by ``track_hunting`` (``method="tracking"``, the stretch attached).
+
+    The ramp runs in every case. Where the fold is reached from the Hopf point, the
+    ramp's hunting is tracked down by long runs (``_lowest_hunting``): if it persists below
+    the fold, that attractor outlives the orbits followed and sets the critical speed
+    (``method="tracking"``, ``fold_speed`` still the fold). From the ramp's cycles, the
+    stretches and the tracking below them already start at its lowest cycles."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
     if method == "ramp":
         return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
@@ -126,26 +135,49 @@ def critical_speed(
     except ValueError:
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=None,
                                       method="continuation")
-    if not diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
-        return _from_ramp(spec, diagram, ramp_options)
-    return NonlinearCriticalSpeed(
-        critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
-        method="continuation", fold_speed=diagram.fold_speed, bifurcation=diagram)
-
-
-def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
-               ramp_options: dict[str, float | None]) -> NonlinearCriticalSpeed:
-    """The ramp, then the continuation from its cycles (``_fold_from_attractors``). If the
-    wagon still hunts below the lowest stretch without a stable periodic orbit
-    (quasi-periodic or chaotic flange cycles), that hunting is followed down by a long-run
-    ramp (``track_hunting``): the critical speed is where it stops (``method="tracking"``,
-    the stretch attached as ``bifurcation``, the tracking runs as ``branch``). Without a
-    stretch, the hunting of the lowest of the ramp's cycles that persists is tracked the same
-    way (``_track_from_seeds``, the branch from the Hopf point attached), else the ramp's
-    own result stands."""
     seeds: list[Attractor] = []
     ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
     seeds.sort(key=lambda seed: seed.speed)
+    if not diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
+        return _from_ramp(spec, diagram, ramp, seeds)
+    return _lowest_hunting(spec, NonlinearCriticalSpeed(
+        critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
+        branch=ramp.branch, method="continuation", fold_speed=diagram.fold_speed,
+        bifurcation=diagram), seeds)
+
+
+def _lowest_hunting(spec: FreightWagonSpec, result: NonlinearCriticalSpeed,
+                    seeds: list[Attractor]) -> NonlinearCriticalSpeed:
+    """``result``, unless the hunting that the ramp brings from above persists below its
+    critical speed: then that hunting tracked down (``_track_from_seeds``: from the lowest
+    of the ramp's cycles that persists over a 32-s run), with ``result``'s fold and diagram
+    attached, if it stops more than ``TRACK_TOLERANCE`` (its resolution) lower.
+
+    A fold bounds its own branch of orbits only. The attractor the ramp descends on can
+    outlive it: at K_SY 1e6 N/m the symmetric orbits fold at 39.89 m/s while 32-s runs
+    hunt down to 38.91 (docs/validation.md); the preset's fold is 40.41 m/s and the ramp's
+    hunting stops at 39.98. The nonlinear critical speed is the lowest speed at which the
+    wagon keeps hunting, so the lower figure is the result (``method="tracking"``). The
+    8-s ramp's lowest cycles often decay over 32 s (its criterion is biased low next to a
+    fold), so the tracking may start above the fold, as a long-run ramp would."""
+    limit = cast(float, result.critical_speed)
+    tracked = _track_from_seeds(spec, seeds)
+    if tracked is None or cast(float, tracked.critical_speed) >= limit - TRACK_TOLERANCE:
+        return result
+    return tracked.model_copy(update={"fold_speed": result.fold_speed,
+                                      "bifurcation": result.bifurcation})
+
+
+def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
+               ramp: NonlinearCriticalSpeed, seeds: list[Attractor]) -> NonlinearCriticalSpeed:
+    """The continuation from the ramp's cycles (``seeds``, lowest first;
+    ``_fold_from_attractors``). If the wagon still hunts below the lowest stretch without a
+    stable periodic orbit (quasi-periodic or chaotic flange cycles), that hunting is
+    followed down by a long-run ramp (``track_hunting``): the critical speed is where it
+    stops (``method="tracking"``, the stretch attached as ``bifurcation``, the tracking runs
+    as ``branch``). Without a stretch, the hunting of the lowest of the ramp's cycles that
+    persists is tracked the same way (``_track_from_seeds``, the branch from the Hopf point
+    attached), else the ramp's own result stands."""
     diagram, below = _fold_from_attractors(spec, seeds)
     if diagram is None:
         tracked = _track_from_seeds(spec, seeds)

@@ -22,10 +22,10 @@ class NonlinearOptions(BaseModel):
     nonlinear_method: Literal["continuation", "ramp"] = Field(
         default="continuation", description=(
             "continuation: the fold of the hunting-orbit branch followed from the Hopf point "
-            "(deterministic, ≈10-60 s), else the stable orbits followed from the ramp's "
-            "cycles, and below them the hunting tracked by long runs where it is not "
-            "periodic (result method 'tracking', minutes); ramp: speed ramp-down "
-            "simulations with the options below"))
+            "(deterministic), else the stable orbits followed from the ramp's cycles; "
+            "where the ramp's hunting persists below that fold or those orbits, it is "
+            "tracked down by long runs to where it stops (result method 'tracking'); "
+            "≈20 s to minutes. ramp: speed ramp-down simulations with the options below"))
     speed_start: Quantity("m/s") | None = Field(  # type: ignore[valid-type]
         default=None, gt=0, le=200,
         description="Speed the ramp-down starts from, m/s; null: 1.15 × the linear critical "

@@ -97,11 +97,14 @@ def preset_fold(wagon):
 @pytest.mark.slow
 def test_preset_folds_below_the_hopf_point_into_stable_flange_cycles(preset_fold):
     """Subcritical hunting: the branch leaves the Hopf point (44.14 m/s), grows unstable to
-    the flange and folds at 40.41 m/s into stable flange-contact cycles."""
-    assert preset_fold.method == "continuation"
-    assert preset_fold.critical_speed == pytest.approx(preset_fold.fold_speed)
+    the flange and folds at 40.41 m/s into stable flange-contact cycles. The hunting the
+    ramp brings from above outlives that fold by 0.43 m/s over 32-s runs (39.98 m/s), so it
+    sets the critical speed (``method="tracking"``)."""
+    assert preset_fold.method == "tracking"
     assert 39.5 < preset_fold.fold_speed < preset_fold.linear_critical_speed - 3.0
+    assert preset_fold.fold_speed - 0.5 < preset_fold.critical_speed < preset_fold.fold_speed
     diagram = preset_fold.bifurcation
+    assert diagram.fold_speed == preset_fold.fold_speed
     assert diagram.points[-1].stable and diagram.points[-1].flange_onsets > 0
     assert all(point.residual <= 1e-4 for point in diagram.points)
 
@@ -114,6 +117,7 @@ def test_fold_is_insensitive_to_round_off_perturbations(wagon, preset_fold):
                  "primary.longitudinal_stiffness": 3.6e6}[field]
         perturbed = critical_speed(wagon.with_overrides({field: value * (1.0 + 1e-12)}))
         assert perturbed.fold_speed == pytest.approx(preset_fold.fold_speed, abs=0.05)
+        assert perturbed.critical_speed == pytest.approx(preset_fold.critical_speed, abs=0.05)
 
 
 def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(wagon):
@@ -146,9 +150,22 @@ def test_secant_continuation_turns_at_a_sharp_flange_fold(wagon):
     step now (the ramp hunts down to 38.5 m/s)."""
     result = critical_speed(wagon.with_overrides({"primary.longitudinal_damping": 30e3,
                                                   "primary.lateral_stiffness": 3.6e6}))
-    assert result.method == "continuation"
     assert result.fold_speed == pytest.approx(38.825, abs=0.05)
     assert result.critical_speed < result.linear_critical_speed - 2.0
+
+
+@pytest.mark.slow
+def test_hunting_that_outlives_the_fold_sets_the_critical_speed(wagon):
+    """K_SY 1e6 N/m: the symmetric orbits fold at 39.89 m/s, but the hunting the ramp
+    brings from above persists down to 38.91 m/s over 32-s runs (a ramp of 32-s runs in
+    0.5 m/s steps from 1.15 V_H, session 5: 38.91). The critical speed is where that
+    hunting stops, not the fold (which was 0.98 m/s above the long ramp)."""
+    result = critical_speed(wagon.with_overrides({"secondary.lateral_stiffness": 1e6}))
+    assert result.method == "tracking"
+    assert result.fold_speed == pytest.approx(39.89, abs=0.05)
+    assert result.critical_speed == pytest.approx(38.91, abs=0.5)
+    assert result.critical_speed < result.fold_speed - 0.5
+    assert result.branch and not result.branch[-1].persistent
 
 
 @pytest.mark.slow
@@ -156,11 +173,13 @@ def test_long_runs_from_above_stop_near_the_fold(wagon, preset_fold):
     """The issue's cross-check against long-run ramps: the preset's hunting, followed down
     from 46 m/s by 32-s runs in 0.5 m/s steps (``track_hunting``), stops within 0.5 m/s of
     the continuation's fold (39.97 against 40.41 m/s: the ramp's attractor outlives the
-    symmetric orbit's fold, docs/validation.md)."""
+    symmetric orbit's fold, docs/validation.md), and where the critical speed's own
+    tracking from the 8-s ramp's cycles stops (39.98)."""
     run, _ = settle_on_limit_cycle(wagon, 46.0)
     tracked = track_hunting(wagon, Attractor(run.final_state, run.final_mode, 46.0))
     assert tracked.method == "tracking"
     assert tracked.critical_speed == pytest.approx(preset_fold.fold_speed, abs=0.5)
+    assert tracked.critical_speed == pytest.approx(preset_fold.critical_speed, abs=0.1)
     above = [point for point in tracked.branch if point.speed >= tracked.critical_speed]
     below = [point for point in tracked.branch if point.speed < tracked.critical_speed]
     assert all(point.persistent for point in above) and below

@@ -319,8 +319,11 @@ def test_nonlinear_critical_speed_of_the_freight_wagon_runs_as_a_job(live_server
     assert done["status"] == "succeeded", done["error"]
     assert done["result"]["type"] == "stability.nonlinear"
     assert 30 < done["result"]["critical_speed"] < done["result"]["linear_critical_speed"]
-    assert done["result"]["method"] == "continuation"  # issue 16: the fold of the branch
-    assert done["result"]["bifurcation"]["fold_speed"] == done["result"]["critical_speed"]
+    # issue 16: the fold of the branch from the Hopf point, and below it the ramp's hunting
+    # tracked down to where it stops (docs/validation.md)
+    assert done["result"]["method"] == "tracking"
+    fold = done["result"]["bifurcation"]["fold_speed"]
+    assert fold - 0.5 < done["result"]["critical_speed"] < fold
     listed = client.get(f"/analyses/{body['id']}/plots").json()
     assert [p["name"] for p in listed["plots"]] == ["bifurcation"]
     plot = client.get(listed["plots"][0]["url"], params={"units": "imperial"})
