@@ -118,10 +118,12 @@ def hunting(
         write_csv(csv, columns, rows, units)
     if as_json:
         typer.echo(json.dumps(payload))
+    elif isinstance(result, nonlinear.NonlinearCriticalSpeed):  # --critical-speed
+        _print_branch(result, units)
+        if diagram is not None:
+            _print_diagram(diagram, units)
     elif diagram is not None:
         _print_diagram(diagram, units)
-    elif isinstance(result, nonlinear.NonlinearCriticalSpeed):
-        _print_branch(result, units)
     elif isinstance(result, nonlinear.SimulationResult):
         _print_run(result, units)
 
@@ -165,8 +167,8 @@ def _diagram_table(diagram: BifurcationDiagram, units: Units) -> Table:
 def _print_diagram(diagram: BifurcationDiagram, units: Units) -> None:
     folds = ", ".join(quantity(fold.speed, "m/s", units, ".3f") for fold in diagram.folds)
     echo(f"Hopf {quantity(diagram.hopf_speed, 'm/s', units, '.3f')} "
-         f"({diagram.hopf_frequency:.3f} Hz); folds {folds or 'none'}; nonlinear critical "
-         f"speed {quantity(diagram.critical_speed, 'm/s', units, '.3f')}; "
+         f"({diagram.hopf_frequency:.3f} Hz); folds {folds or 'none'}; the branch's "
+         f"critical speed {quantity(diagram.critical_speed, 'm/s', units, '.3f')}; "
          f"stopped: {diagram.stopped}")
     print_table(*_diagram_table(diagram, units), units)
 

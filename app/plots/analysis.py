@@ -17,7 +17,7 @@ import numpy.typing as npt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from app.plots.render import Plot, new_figure
+from app.plots.render import Plot, new_figure, unique_legend
 from app.plots.units import ANGLE, FORCE, LENGTH, SMALL_ANGLE, SPEED, WORK, UnitSystem
 from solver.curving.result import CurvingResult
 from solver.nonlinear.result import NonlinearCriticalSpeed
@@ -206,7 +206,7 @@ def _add_tracking(axis: Axes, result: NonlinearCriticalSpeed) -> None:
     if result.critical_speed is not None:
         axis.axvline(result.critical_speed, color="C1", lw=0.8,
                      label=f"hunting stops {result.critical_speed:.2f} m/s")
-    axis.legend(fontsize="small")
+    unique_legend(axis)
 
 
 def curving_positions(result: CurvingResult, units: UnitSystem = "si") -> Figure:

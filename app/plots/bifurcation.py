@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
-from app.plots.render import new_figure
+from app.plots.render import new_figure, unique_legend
 from solver.nonlinear import BifurcationDiagram
 
 
@@ -28,17 +28,16 @@ def bifurcation_figure(diagram: BifurcationDiagram) -> Figure:
         axis.plot([fold.speed], [fold.amplitude * 1e3], "s", color="C2", mfc="none")
     if diagram.fold_speed is not None:
         axis.plot([], [], "s", color="C2", mfc="none",
-                  label=f"folds; critical {diagram.critical_speed:.2f} m/s")
+                  label=f"folds; stable from {diagram.fold_speed:.2f} m/s")
     if diagram.origin == "attractor" and diagram.fold_speed is None:
         axis.axvline(diagram.critical_speed, ls="-.", c="C2",
                      label=f"stable cycles end {diagram.critical_speed:.2f} m/s")
     axis.axvline(diagram.hopf_speed, ls=":", c="grey", label="linear critical speed")
-    handles, labels = axis.get_legend_handles_labels()
-    unique = dict(zip(labels, handles))
-    axis.legend(unique.values(), unique.keys(), fontsize="small")
+    unique_legend(axis)
     axis.set(xlabel="speed [m/s]", ylabel="max |y| of wheelset 1 [mm]",
              title="hunting orbits (continuation from the Hopf point)"
              if diagram.origin == "hopf" else
              f"hunting orbits (continuation from the ramp's cycle at "
              f"{diagram.points[0].speed:.2f} m/s)")
     return figure
+

@@ -9,6 +9,7 @@ from typing import Literal, NamedTuple
 import matplotlib
 
 matplotlib.use("Agg")
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 ImageFormat = Literal["png", "svg"]
@@ -32,6 +33,13 @@ class Plot(NamedTuple):
 def new_figure(width: float = 7.0, height: float = 4.5) -> Figure:
     """A figure not attached to any GUI (safe in worker processes and threads)."""
     return Figure(figsize=(width, height), layout="constrained")
+
+
+def unique_legend(axis: Axes) -> None:
+    """The axis's legend with each label once (a diagram's branches repeat theirs)."""
+    handles, labels = axis.get_legend_handles_labels()
+    unique = dict(zip(labels, handles))
+    axis.legend(unique.values(), unique.keys(), fontsize="small")
 
 
 def render(figure: Figure, image_format: ImageFormat) -> bytes:
