@@ -30,8 +30,11 @@ def run() -> list[dict]:
     hunting = hunting_disturbance(spec, 50.0)
     yardstick = median_seconds(lambda: simulate(spec, 50.0, 10.0, initial_state=hunting),
                                repeat=3, warmup=1)
-    fold, fold_s = _timed(lambda: bifurcation_diagram(spec, stop_at_critical_speed=True,
-                                                      stability="folds"))
+    def fold_search():
+        return bifurcation_diagram(spec, stop_at_critical_speed=True, stability="folds")
+
+    fold_search()  # loads the shooting kernels from numba's cache (≈0.7 s, once per process)
+    fold, fold_s = _timed(fold_search)
     critical, critical_s = _timed(lambda: critical_speed(spec))
     diagram, diagram_s = _timed(lambda: bifurcation_diagram(spec, DIAGRAM_RANGE))
     return [
