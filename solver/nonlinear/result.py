@@ -36,19 +36,17 @@ class NonlinearCriticalSpeed(BaseModel):
         description="Hopf point of the linearisation, m/s; null if linearly stable")
     branch: list[BranchPoint] = Field(
         default_factory=list,
-        description="Ramp: visited speeds in decreasing order (empty for the continuation from "
-                    "the Hopf point; the ramp whose cycle started the continuation when it "
-                    "started from an attractor; tracking: the long runs below the periodic "
-                    "orbits)")
+        description="Ramp: visited speeds in decreasing order (continuation: the 8-s ramp "
+                    "run beside it; tracking: the long runs that followed the hunting down)")
     method: Literal["continuation", "tracking", "ramp"] = Field(
         default="ramp", description=(
             "continuation: the fold of the hunting-orbit branch followed from the Hopf point, "
             "or the end of the stable orbits followed from the ramp's persisting cycles where "
-            "that branch never restabilises (issue 16); tracking: below the lowest stable "
-            "periodic orbits (bifurcation) the wagon still hunts on quasi-periodic or chaotic "
-            "flange cycles, followed down by long runs in small speed steps (branch) to where "
-            "they stop; ramp: speed ramp-down simulations from a flange-contact limit cycle, "
-            "then bisection"))
+            "that branch never restabilises (issue 16); tracking: below that fold or those "
+            "orbits (bifurcation) the wagon still hunts — on the attractor the ramp brings "
+            "from above, or on quasi-periodic or chaotic flange cycles — followed down by long "
+            "runs in small speed steps (branch) to where it stops; ramp: speed ramp-down "
+            "simulations from a flange-contact limit cycle, then bisection"))
     fold_speed: float | None = Field(
         default=None, description="Continuation: the fold bounding the stable orbits (where "
                                   "the branch turns up into them from the Hopf point, or "
