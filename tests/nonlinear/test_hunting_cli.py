@@ -5,7 +5,9 @@ import json
 import pytest
 from typer.testing import CliRunner
 
+import solver.nonlinear
 from app.cli import cli
+from solver.nonlinear import BifurcationDiagram, BranchPoint, NonlinearCriticalSpeed
 
 
 def test_hunting_json_and_plot(tmp_path):
@@ -47,7 +49,7 @@ def test_bifurcation_plot_marks_hopf_and_folds(tmp_path):
     assert {line.get_linestyle() for line in lines} >= {"-", "--"}
     labels = [text.get_text() for text in figure.axes[0].get_legend().get_texts()]
     assert any("Hopf" in label for label in labels)
-    assert any("critical 39.90" in label for label in labels)
+    assert any("stable from 39.90" in label for label in labels)
     figure.savefig(tmp_path / "diagram.png")
 
 
@@ -91,3 +93,29 @@ def test_hunting_bifurcation_follows_the_orbits_over_the_given_range(tmp_path):
     speeds = [p["speed"] for p in diagram["points"]]
     assert len(speeds) > 2 and min(speeds) > 41.0 and max(speeds) < 47.0  # one step past 43-45
     assert figure.stat().st_size > 0
+
+
+def _tracked_below_the_fold() -> NonlinearCriticalSpeed:
+    """The shape of the preset's result: fold 40.405 m/s, hunting tracked down to 39.979."""
+    diagram = BifurcationDiagram(hopf_speed=44.14, hopf_frequency=3.708, points=[], folds=[],
+                                 grazing=[], critical_speed=40.405, fold_speed=40.405,
+                                 stopped="critical speed found", full_jacobians=11)
+    runs = [BranchPoint(speed=speed, amplitude=8e-3 if hunts else 1e-5, frequency=2.0,
+                        persistent=hunts, flange_contacts=60 if hunts else 0)
+            for speed, hunts in ((40.135, True), (39.979, True), (39.948, False))]
+    return NonlinearCriticalSpeed(critical_speed=39.979, linear_critical_speed=44.14,
+                                  branch=runs, method="tracking", fold_speed=40.405,
+                                  bifurcation=diagram)
+
+
+def test_critical_speed_line_is_the_results_not_the_diagrams(monkeypatch):
+    monkeypatch.setattr(solver.nonlinear, "critical_speed",
+                        lambda spec, method, **options: _tracked_below_the_fold())
+    result = CliRunner().invoke(cli, ["hunting", "indian-freight-empty", "--critical-speed"],
+                                env={"COLUMNS": "250"})
+    assert result.exit_code == 0, result.output
+    first, *rest = result.output.splitlines()
+    assert first.startswith("nonlinear critical speed 39.98 m/s") and "tracking" in first
+    assert "39.95" in result.output and "decaying" in result.output  # the tracking runs
+    diagram_line = next(line for line in rest if line.startswith("Hopf 44.140 m/s"))
+    assert "the branch's critical speed 40.405 m/s" in diagram_line
