@@ -40,4 +40,3 @@ def bifurcation_figure(diagram: BifurcationDiagram) -> Figure:
              f"hunting orbits (continuation from the ramp's cycle at "
              f"{diagram.points[0].speed:.2f} m/s)")
     return figure
-
