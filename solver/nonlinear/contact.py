@@ -107,14 +107,25 @@ def _balance_rhs(w, psi, psidot, flange_left, flange_right, reaction_left, react
 
 
 @njit(cache=True)
+def load_scaled_coefficients(load, p):
+    """Kalker's coefficients at patch load ``load`` (N ≥ 0) from those at the nominal load
+    F_N* (Section 3.1; docs/validation.md, wagon item 6): (f11, f12, f22, f33) with
+    f11, f33 ∝ (F_N/F_N*)^(2/3), f12 ∝ F_N/F_N*, f22 ∝ (F_N/F_N*)^(4/3)."""
+    scale = load / p[P.NOMINAL_LOAD]
+    two_thirds = scale ** (2.0 / 3.0)
+    return (p[P.F11] * two_thirds, p[P.F12] * scale, p[P.F22] * two_thirds * two_thirds,
+            p[P.F33] * two_thirds)
+
+
+@njit(cache=True)
 def _creep(w, slip, phi, phidot, psi, psidot, p):
     """Saturated creep forces of each patch in track axes (Sections 3.1, 3.5, 3.6), written
     into rows CX, CY, CZ, MY, MZ of ``w`` (F_CX, F_CY, F_CZ, M_CY, M_CZ per patch).
 
     ξx = (V − R θ̇ ∓ a ψ̇)/V, ξy = [ẏ_W + R(φ̇ − θ̇ ψ)]/[V cos(δ ± φ)],
     ξsp = [∓θ̇ sin(δ ± φ) + (ψ̇ + φ θ̇) cos(δ ± φ)]/V (upper sign left), θ̇ = V/r_0;
-    F'x = −f33 ξx, F'y = −f11 ξy − f12 ξsp, M'z = f12 ξy − f22 ξsp with f11, f33 ∝ F_N^(2/3),
-    f12 ∝ F_N, f22 ∝ F_N^(4/3); saturated by ``solver.creep.heuristic.creep_forces``
+    F'x = −f33 ξx, F'y = −f11 ξy − f12 ξsp, M'z = f12 ξy − f22 ξsp with the coefficients of
+    ``load_scaled_coefficients``; saturated by ``solver.creep.heuristic.creep_forces``
     (ε(β), β = √(F'x² + F'y²)/(μ F_N)).
     """
     speed = p[P.SPEED]
@@ -123,14 +134,12 @@ def _creep(w, slip, phi, phidot, psi, psidot, p):
     for k in range(w.shape[1]):
         side, radius, c, s = w[SIDE, k], w[RADIUS, k], w[COS, k], w[SIN, k]
         load = max(w[NORMAL, k], 0.0)
-        scale = load / p[P.NOMINAL_LOAD]
-        two_thirds = scale ** (2.0 / 3.0)
+        f11, f12, f22, f33 = load_scaled_coefficients(load, p)
         xi_x = (speed - radius * omega - side * a * psidot) / speed
         xi_y = (slip + radius * (phidot - omega * psi)) / (speed * c)
         xi_sp = (-side * omega * s + (psidot + phi * omega) * c) / speed
-        fx, fy, mz = heuristic.creep_forces(
-            xi_x, xi_y, xi_sp, load, p[P.F11] * two_thirds, p[P.F12] * scale,
-            p[P.F22] * scale * two_thirds * two_thirds, p[P.F33] * two_thirds, p[P.FRICTION])
+        fx, fy, mz = heuristic.creep_forces(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33,
+                                            p[P.FRICTION])
         w[CX, k] = fx
         w[CY, k] = fy * c
         w[CZ, k] = side * fy * s

@@ -62,3 +62,28 @@ def test_saturated_creep_never_exceeds_adhesion(wagon, state, speed, load, flang
     _creep(w, ydot, phi, 0.125 * ydot / 0.717, psi, psidot, p)
     in_plane = np.hypot(w[C.CX], w[C.CY] / w[C.COS])
     assert np.all(in_plane <= wagon.wheel_rail.friction_coefficient * normal * (1 + 1e-12) + 1e-9)
+
+
+def test_creep_coefficients_scale_with_the_patch_load_as_hertz(wagon):
+    """Section 3.1 (docs/validation.md, wagon item 6): at twice the nominal load a patch has
+    f11, f33 × 2^(2/3), f12 × 2 and f22 × 2^(4/3); seen through the spin-only forces of
+    ``_creep`` (ξx = ξy = 0, friction so large that nothing saturates)."""
+    p = P.pack(wagon, 30.0)
+    p[P.FRICTION] = 1e12
+    nominal = p[P.NOMINAL_LOAD]
+    coefficients = np.array(C.load_scaled_coefficients(2.0 * nominal, p))
+    at_nominal = np.array([p[P.F11], p[P.F12], p[P.F22], p[P.F33]])
+    np.testing.assert_allclose(coefficients / at_nominal,
+                               [2 ** (2 / 3), 2.0, 2 ** (4 / 3), 2 ** (2 / 3)], rtol=1e-12)
+
+    def spin_forces(load: float) -> tuple[float, float]:
+        w = np.zeros((12, 1))
+        w[C.SIDE], w[C.RADIUS] = 1.0, p[P.ROLLING_RADIUS]
+        w[C.COS], w[C.SIN] = np.cos(0.3), np.sin(0.3)
+        w[C.NORMAL] = load
+        _creep(w, 0.0, 0.0, 0.0, 0.0, 0.0, p)
+        return w[C.CY, 0], w[C.MZ, 0]
+
+    (lateral, moment), (lateral_2, moment_2) = spin_forces(nominal), spin_forces(2 * nominal)
+    assert np.isclose(lateral_2 / lateral, 2.0, rtol=1e-9)  # f12 ξsp
+    assert np.isclose(moment_2 / moment, 2 ** (4 / 3), rtol=1e-9)  # f22 ξsp
