@@ -9,7 +9,8 @@ r(u) = R φ(T/2; x₀, V) − x₀ = 0 (``solver.nonlinear.shooting``) and the a
 1. predictor u = u_k + Δs τ_k, with τ_k the unit tangent (the null vector of ∂r/∂u at u_k,
    oriented along τ_(k−1));
 2. corrector: chord Newton on [r; τ_k·(u − u_k) − Δs] with the Jacobian of u_k and Broyden
-   updates, to ‖r‖∞ ≤ ``tolerance`` (scaled by y_FC);
+   updates, to ‖r‖∞ ≤ ``tolerance`` (scaled by y_FC), on the step grid of u_k's run while
+   the contacts allow (a replay, ≈half the cost of an adaptive run);
 3. at the new point the full Jacobian (42 + 1 replayed difference runs), the tangent and the
    Floquet multipliers; a step that does not converge in ``MAX_ITERATIONS`` or turns the
    tangent by more than ``MAX_TURN`` is halved; easy steps grow by 1.5 up to ``max_step``.
@@ -20,7 +21,8 @@ r(u) = R φ(T/2; x₀, V) − x₀ = 0 (``solver.nonlinear.shooting``) and the a
 Start: the Hopf point V_H of ``linear_critical_speed`` with the trivial orbit x_c (centred
 state), T_H = 2π/ω_H and the tangent τ₀ = (Re v, 0, 0) of its hunting eigenvector v
 (phased so that y_W1 = 0 with ẏ_W1 > 0 on the section): the first step is the orbit of
-amplitude ≈Δs₀ along the eigenvector.
+amplitude ≈Δs₀ along the eigenvector, corrected with the Jacobian of the linearised map
+(``_Continuation.linear_jacobian``; a full one at the first orbit gives its stability).
 
 Start from an attractor (``start``): where the branch from the Hopf point never restabilises
 (K_PX ≥ 1e7 N/m: it zig-zags unstable through flange grazings), the cycle a simulation hunts
@@ -45,6 +47,7 @@ from typing import Literal, cast
 
 import numpy as np
 from pydantic import BaseModel, Field
+from scipy.linalg import expm
 from scipy.optimize import brentq
 
 from solver.nonlinear import integrator, model, shooting
@@ -57,6 +60,8 @@ from solver.spec.freight import FreightWagonSpec
 
 HOPF_BRACKET = 0.5
 """m/s: half-width of the bracket in which the linear critical speed is refined."""
+LINEAR_SPEED_STEP = 1e-3
+"""m/s: central-difference step in speed of the linearised half-period map."""
 SPEED_SCALE = 1.0
 """m/s: unit of the speed in the arclength."""
 MAX_ITERATIONS = 10
@@ -181,6 +186,7 @@ class _Continuation:
         linear = linear_critical_speed(spec)
         if linear.critical_speed is None:
             raise ValueError("no Hopf point below 100 m/s: no hunting branch to follow")
+        self.spec = spec
         self.hopf_speed = _refined_hopf(spec, linear.critical_speed)
         self.p = P.pack(spec, self.hopf_speed)
         value, vector = least_damped_mode(linearize(spec, self.hopf_speed)[0])
@@ -238,11 +244,38 @@ class _Continuation:
         """(∂r/∂u 42 × 43, scaled ∂H/∂x₀ 42 × 42)."""
         _, period, _, p = self.split(u)
         states, rate, speed = shooting.map_jacobian(run, p, period, self.scale, SPEED_SCALE)
+        return self._residual_jacobian(u, states, rate, speed), states
+
+    def linear_jacobian(self, u: np.ndarray, run: shooting.HalfPeriod) -> np.ndarray:
+        """∂r/∂u (42 × 43) of the small orbits next to the Hopf point from the linearisation
+        ẋ = A(V)(x − x_c) instead of 44 replayed runs (the first step's corrector):
+        ∂H/∂x₀ = R e^(A T/2), ∂H/∂V = R ∂e^(A(V) T/2)/∂V (x₀ − x_c) by a central difference
+        of ±``LINEAR_SPEED_STEP``, ∂H/∂T = R f(x(T/2))/2 as in ``map_jacobian``. Its
+        error is of the order of the orbit's amplitude; the corrector's Broyden updates and
+        the full Jacobian at the first orbit take over from it."""
+        x0, period, speed, p = self.split(u)
+        reflection = np.array([shooting.reflect(column) for column in np.eye(S.N_STATES)]).T
+        centre = centred_state(p)
+
+        def half_map(v: float) -> np.ndarray:
+            matrix: np.ndarray = reflection @ expm(linearize(self.spec, v)[0] * 0.5 * period)
+            return matrix
+
+        delta = LINEAR_SPEED_STEP
+        by_speed = (half_map(speed + delta) - half_map(speed - delta)) @ (x0 - centre) / (2 * delta)
+        scale = self.scale
+        states = half_map(speed) * scale[None, :] / scale[:, None]
+        rate = 0.5 * shooting.reflect(model.derivatives(run.end, p, run.end_mode)) / scale
+        return self._residual_jacobian(u, states, rate, by_speed * SPEED_SCALE / scale)
+
+    def _residual_jacobian(self, u: np.ndarray, states: np.ndarray, rate: np.ndarray,
+                           speed: np.ndarray) -> np.ndarray:
+        """∂r/∂u from the scaled ∂H/∂x₀, ∂H/∂T per unit of T and ∂H/∂V."""
         jac = np.empty((S.N_STATES, u.size))
         jac[:, :shooting.FREE.size] = (states - np.eye(S.N_STATES))[:, shooting.FREE]
         jac[:, -2] = rate * self.hopf_period
         jac[:, -1] = speed
-        return jac, states
+        return jac
 
 
 def _growth_rate(spec: FreightWagonSpec, speed: float) -> float:
@@ -270,18 +303,19 @@ def _tangent(jac: np.ndarray, previous: np.ndarray) -> np.ndarray:
 
 
 def _correct(family: _Continuation, prediction: np.ndarray, mode: np.ndarray,
-             jac: np.ndarray, anchor: np.ndarray, tangent: np.ndarray, step: float
-             ) -> _Outcome | None:
+             jac: np.ndarray, anchor: np.ndarray, tangent: np.ndarray, step: float,
+             grid: shooting.HalfPeriod | None = None) -> _Outcome | None:
     """Chord Newton with Broyden updates on [r(u); τ·(u − anchor) − Δs] from ``prediction``
     (at least one update, so that the Broyden Jacobian learns along the branch).
 
-    The iterations run on the step grid of the prediction's adaptive run (a smooth map), to
+    The iterations run on the step grid of ``grid`` (the last orbit's run) while its flange
+    contacts apply, else on that of the prediction's adaptive run (a smooth map), to
     ``NEWTON_TOLERANCE`` × tolerance; the orbit is accepted when an adaptive run from it has a
     residual within ``family.tolerance`` (otherwise Newton goes on, on that run's grid).
     Returns (u, adaptive run, iterations, Broyden-updated ∂r/∂u) or None."""
     system = np.vstack([jac, tangent])
     u = prediction.copy()
-    previous, grid = None, None
+    previous = None
     for iteration in range(1, MAX_ITERATIONS + 1):
         run, residual = family.evaluate(u, mode, grid)
         grid = run
@@ -380,12 +414,8 @@ class _Tracer:
         family = self.family
         _, period, speed, p = family.split(state.u)
         run = cast(shooting.HalfPeriod, state.run)  # only the Hopf start has no run
-        interval = shooting.duration(period, run.symmetric)
-        samples = np.linspace(0.0, interval, 401)
-        out = integrator.integrate(run.start, run.mode, p, interval, samples, family.rtol,
-                                   family.atol, family.max_step(period), shooting.MAX_EVENTS)
-        history = np.abs(out[0][:out[1]])
-        amplitudes = {name: float(history[:, k].max()) for name, k in BODIES.items()}
+        peaks = run.peaks if run.peaks is not None else self._peaks(run, period, p)
+        amplitudes = {name: float(peaks[k]) for name, k in BODIES.items()}
         residual = float(np.max(np.abs(run.residual_state / family.scale)))
         point = OrbitPoint(
             speed=speed, period=period, amplitude=amplitudes["wheelset1"], amplitudes=amplitudes,
@@ -395,6 +425,13 @@ class _Tracer:
         if states_jacobian is not None:
             self.restate(states_jacobian, state, point)
         return point
+
+    def _peaks(self, run: shooting.HalfPeriod, period: float, p: np.ndarray) -> np.ndarray:
+        """max |x_k| over the map interval of a replayed run, from an adaptive run."""
+        family = self.family
+        return cast(np.ndarray, shooting.half_period(
+            run.start, run.mode, p, period, family.rtol, family.atol, family.max_step(period),
+            run.symmetric).peaks)
 
     def restate(self, states_jacobian: np.ndarray, state: _State,
                 point: OrbitPoint | None = None) -> None:
@@ -516,9 +553,9 @@ class _Follower:
         jac = current.jacobian
         if jac.size == 0:
             run, _ = self.family.evaluate(prediction, self.mode)
-            jac = self.full_jacobian(prediction, run)[0]
+            jac = self.family.linear_jacobian(prediction, run)
         outcome = _correct(self.family, prediction, self.mode, jac, current.u,
-                           current.tangent, step)
+                           current.tangent, step, current.run)
         if current.run is not None and self.every_point:
             outcome = _near(outcome, prediction, step, self._onsets(prediction))
         if outcome is None and current.run is not None:

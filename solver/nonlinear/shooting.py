@@ -55,6 +55,9 @@ LOG_STEPS = 50_000
 """Steps a half period may take (the step log's rows)."""
 MAX_EVENTS = 2_000
 """Contact transitions a half period may contain."""
+PEAK_SAMPLES = 401
+"""Samples of an adaptive run from which its states' peaks are taken (the orbit's body
+amplitudes)."""
 
 
 def reflect(x: np.ndarray) -> np.ndarray:
@@ -111,6 +114,9 @@ class HalfPeriod:
     symmetric: bool = True
     """The run is the half period of an R-symmetric orbit (closed by R); False: the full
     period of any orbit (closed by the identity)"""
+    peaks: np.ndarray | None = None
+    """max |x_k| of each state over the run (``PEAK_SAMPLES`` samples of the adaptive run;
+    None for a replay)"""
 
     def closing(self, x: np.ndarray) -> np.ndarray:
         """R x for the half-period map, x for the full-period one."""
@@ -146,8 +152,9 @@ def half_period(x0: np.ndarray, mode: np.ndarray, p: np.ndarray, period: float, 
     step_log = np.zeros((LOG_STEPS, 3))
     refresh_log = np.zeros((LOG_STEPS // integrator.JACOBIAN_REFRESH + MAX_EVENTS + 2,
                             S.N_STATES))
-    out = integrator.integrate_logged(x0, mode, p, duration(period, symmetric), np.zeros(0),
-                                      rtol, atol,
+    interval = duration(period, symmetric)
+    out = integrator.integrate_logged(x0, mode, p, interval,
+                                      np.linspace(0.0, interval, PEAK_SAMPLES), rtol, atol,
                                       max_step, MAX_EVENTS, step_log, refresh_log)
     status, n_events, kinds = out[8], out[5], out[4]
     if status == integrator.CLIMBED:
@@ -155,8 +162,9 @@ def half_period(x0: np.ndarray, mode: np.ndarray, p: np.ndarray, period: float, 
     if status < 0:
         raise ShootingError(f"integration failed: {integrator.STATUS_MESSAGES[status]}")
     onsets = int(np.sum(kinds[:n_events] == model.ONSET))
+    peaks = np.abs(out[0][:out[1]]).max(axis=0)
     return HalfPeriod(x0.copy(), mode.copy(), out[6], out[7], step_log, int(out[12]),
-                      refresh_log, onsets, symmetric)
+                      refresh_log, onsets, symmetric, peaks)
 
 
 def replayed(run: HalfPeriod, x0: np.ndarray, p: np.ndarray, period: float) -> HalfPeriod | None:

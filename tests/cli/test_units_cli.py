@@ -143,4 +143,4 @@ def test_the_command_line_loads_no_numerics_until_a_command_runs():
 
 def test_stability_of_the_freight_wagon_from_the_lazy_command_line():
     out = run("stability", "indian-freight-empty", "--units", "imperial")
-    assert out.startswith("critical speed 98.74 mph") and "hunting (kinematic)" in out
+    assert out.startswith("critical speed 98.71 mph") and "hunting (kinematic)" in out

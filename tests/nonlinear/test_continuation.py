@@ -96,7 +96,7 @@ def preset_fold(wagon):
 
 @pytest.mark.slow
 def test_preset_folds_below_the_hopf_point_into_stable_flange_cycles(preset_fold):
-    """Subcritical hunting: the branch leaves the Hopf point (44.14 m/s), grows unstable to
+    """Subcritical hunting: the branch leaves the Hopf point (44.13 m/s), grows unstable to
     the flange and folds at 40.41 m/s into stable flange-contact cycles. The hunting the
     ramp brings from above outlives that fold by 0.43 m/s over 32-s runs (39.98 m/s), so it
     sets the critical speed (``method="tracking"``)."""

@@ -89,7 +89,7 @@ def test_hunting_bifurcation_follows_the_orbits_over_the_given_range(tmp_path):
                                       "--plot", str(figure)])
     assert result.exit_code == 0, result.output
     diagram = json.loads(result.output)
-    assert diagram["hopf_speed"] == pytest.approx(44.14, abs=0.01)
+    assert diagram["hopf_speed"] == pytest.approx(44.127, abs=0.01)
     speeds = [p["speed"] for p in diagram["points"]]
     assert len(speeds) > 2 and min(speeds) > 41.0 and max(speeds) < 47.0  # one step past 43-45
     assert figure.stat().st_size > 0
