@@ -15,8 +15,8 @@ periodic orbits (K_PX 1e7, 3e7: quasi-periodic or chaotic flange cycles, which s
 cannot converge), that hunting is tracked down by runs of 32 s in steps of 0.5 m/s to where
 it stops (``method="tracking"``, the lowest stretch attached). So is the ramp's hunting
 where a fold was found from the Hopf point: tracked from the lowest of its cycles that
-persists over a 32-s run, it can outlive that fold (preset: fold 40.41 m/s, the hunting
-stops at 39.98), and the critical speed is the lowest speed of sustained hunting.
+persists over a 32-s run, it can outlive that fold (preset: fold 40.37 m/s, the hunting
+stops at 39.93), and the critical speed is the lowest speed of sustained hunting.
 
 ``method="ramp"`` (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
@@ -154,9 +154,9 @@ def _lowest_hunting(spec: FreightWagonSpec, result: NonlinearCriticalSpeed,
     attached, if it stops more than ``TRACK_TOLERANCE`` (its resolution) lower.
 
     A fold bounds its own branch of orbits only. The attractor the ramp descends on can
-    outlive it: at K_SY 1e6 N/m the symmetric orbits fold at 39.89 m/s while 32-s runs
-    hunt down to 38.91 (docs/validation.md); the preset's fold is 40.41 m/s and the ramp's
-    hunting stops at 39.98. The nonlinear critical speed is the lowest speed at which the
+    outlive it: at K_SY 1e6 N/m the symmetric orbits fold at 39.85 m/s while 32-s runs
+    hunt down to 38.87 (docs/validation.md); the preset's fold is 40.37 m/s and the ramp's
+    hunting stops at 39.93. The nonlinear critical speed is the lowest speed at which the
     wagon keeps hunting, so the lower figure is the result (``method="tracking"``). The
     8-s ramp's lowest cycles often decay over 32 s (its criterion is biased low next to a
     fold), so the tracking may start above the fold, as a long-run ramp would."""

@@ -97,8 +97,8 @@ def preset_fold(wagon):
 @pytest.mark.slow
 def test_preset_folds_below_the_hopf_point_into_stable_flange_cycles(preset_fold):
     """Subcritical hunting: the branch leaves the Hopf point (44.13 m/s), grows unstable to
-    the flange and folds at 40.41 m/s into stable flange-contact cycles. The hunting the
-    ramp brings from above outlives that fold by 0.43 m/s over 32-s runs (39.98 m/s), so it
+    the flange and folds at 40.37 m/s into stable flange-contact cycles. The hunting the
+    ramp brings from above outlives that fold by 0.44 m/s over 32-s runs (39.93 m/s), so it
     sets the critical speed (``method="tracking"``)."""
     assert preset_fold.method == "tracking"
     assert 39.5 < preset_fold.fold_speed < preset_fold.linear_critical_speed - 3.0
@@ -156,14 +156,14 @@ def test_secant_continuation_turns_at_a_sharp_flange_fold(wagon):
 
 @pytest.mark.slow
 def test_hunting_that_outlives_the_fold_sets_the_critical_speed(wagon):
-    """K_SY 1e6 N/m: the symmetric orbits fold at 39.89 m/s, but the hunting the ramp
-    brings from above persists down to 38.91 m/s over 32-s runs (a ramp of 32-s runs in
-    0.5 m/s steps from 1.15 V_H, session 5: 38.91). The critical speed is where that
-    hunting stops, not the fold (which was 0.98 m/s above the long ramp)."""
+    """K_SY 1e6 N/m: the symmetric orbits fold at 39.85 m/s, but the hunting the ramp
+    brings from above persists down to 38.87 m/s over 32-s runs (session 7, f22 corrected;
+    a ramp of 32-s runs in 0.5 m/s steps from 1.15 V_H: LONG_RAMP). The critical speed is
+    where that hunting stops, not the fold (which is 0.98 m/s above it)."""
     result = critical_speed(wagon.with_overrides({"secondary.lateral_stiffness": 1e6}))
     assert result.method == "tracking"
-    assert result.fold_speed == pytest.approx(39.89, abs=0.05)
-    assert result.critical_speed == pytest.approx(38.91, abs=0.5)
+    assert result.fold_speed == pytest.approx(39.85, abs=0.05)
+    assert result.critical_speed == pytest.approx(38.87, abs=0.5)
     assert result.critical_speed < result.fold_speed - 0.5
     assert result.branch and not result.branch[-1].persistent
 
@@ -172,9 +172,9 @@ def test_hunting_that_outlives_the_fold_sets_the_critical_speed(wagon):
 def test_long_runs_from_above_stop_near_the_fold(wagon, preset_fold):
     """The issue's cross-check against long-run ramps: the preset's hunting, followed down
     from 46 m/s by 32-s runs in 0.5 m/s steps (``track_hunting``), stops within 0.5 m/s of
-    the continuation's fold (39.97 against 40.41 m/s: the ramp's attractor outlives the
+    the continuation's fold (39.94 against 40.37 m/s: the ramp's attractor outlives the
     symmetric orbit's fold, docs/validation.md), and where the critical speed's own
-    tracking from the 8-s ramp's cycles stops (39.98)."""
+    tracking from the 8-s ramp's cycles stops (39.93; session 7, f22 corrected)."""
     run, _ = settle_on_limit_cycle(wagon, 46.0)
     tracked = track_hunting(wagon, Attractor(run.final_state, run.final_mode, 46.0))
     assert tracked.method == "tracking"
