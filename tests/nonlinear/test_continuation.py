@@ -158,8 +158,9 @@ def test_secant_continuation_turns_at_a_sharp_flange_fold(wagon):
 def test_hunting_that_outlives_the_fold_sets_the_critical_speed(wagon):
     """K_SY 1e6 N/m: the symmetric orbits fold at 39.85 m/s, but the hunting the ramp
     brings from above persists down to 38.87 m/s over 32-s runs (session 7, f22 corrected;
-    a ramp of 32-s runs in 0.5 m/s steps from 1.15 V_H: LONG_RAMP). The critical speed is
-    where that hunting stops, not the fold (which is 0.98 m/s above it)."""
+    with the old scaling a ramp of 32-s runs in 0.5 m/s steps from 1.15 V_H gave 38.91,
+    docs/validation.md). The critical speed is where that hunting stops, not the fold
+    (which is 0.98 m/s above it)."""
     result = critical_speed(wagon.with_overrides({"secondary.lateral_stiffness": 1e6}))
     assert result.method == "tracking"
     assert result.fold_speed == pytest.approx(39.85, abs=0.05)
