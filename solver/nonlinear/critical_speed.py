@@ -177,13 +177,16 @@ def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
     stops (``method="tracking"``, the stretch attached as ``bifurcation``, the tracking runs
     as ``branch``). Without a stretch, the hunting of the lowest of the ramp's cycles that
     persists is tracked the same way (``_track_from_seeds``, the branch from the Hopf point
-    attached), else the ramp's own result stands."""
+    attached), else the ramp's own result stands. Where the run below the stretch decays, a
+    release from the least-damped mode below its end looks for another attractor
+    (``_released_below``)."""
     diagram, below = _fold_from_attractors(spec, seeds)
     if diagram is None:
         tracked = _track_from_seeds(spec, seeds)
         shown = {"fold_speed": hopf_branch.fold_speed, "bifurcation": hopf_branch}
         return (ramp if tracked is None else tracked).model_copy(update=shown)
-    tracked = None if below is None else track_hunting(spec, _end_of(below, below.speed))
+    tracked = (_released_below(spec, diagram.critical_speed) if below is None
+               else track_hunting(spec, _end_of(below, below.speed)))
     if tracked is None or tracked.critical_speed is None:  # the hunting below decayed
         return NonlinearCriticalSpeed(
             critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
@@ -230,6 +233,18 @@ def track_hunting(spec: FreightWagonSpec, start: Attractor) -> NonlinearCritical
             break
         tracked = lower.model_copy(update={"branch": tracked.branch + lower.branch})
     return tracked.model_copy(update={"method": "tracking"})
+
+
+def _released_below(spec: FreightWagonSpec, speed: float) -> NonlinearCriticalSpeed | None:
+    """Where the hunting decays just below the end of the lowest stable stretch, the wagon
+    released ``HOP`` m/s lower from its least-damped mode, as below a tracked end
+    (``track_hunting``): if it hunts there (another attractor: at K_PX 3e7 N/m the 1.6 Hz
+    flange cycle of the carbody's lateral mode, which hunts down to ≈26 m/s while the
+    2 Hz cycle's stretch ends at 40.8), that hunting tracked down; else None."""
+    release, _ = settle_on_limit_cycle(spec, speed - HOP)
+    if not _hunts(release):
+        return None
+    return track_hunting(spec, _end_of(release, release.speed))
 
 
 def _track_from_seeds(spec: FreightWagonSpec, seeds: list[Attractor]
