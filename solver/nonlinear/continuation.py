@@ -250,7 +250,7 @@ class _Continuation:
         """∂r/∂u (42 × 43) of the small orbits next to the Hopf point from the linearisation
         ẋ = A(V)(x − x_c) instead of 44 replayed runs (the first step's corrector):
         ∂H/∂x₀ = R e^(A T/2), ∂H/∂V = R ∂e^(A(V) T/2)/∂V (x₀ − x_c) by a central difference
-        of ±``LINEAR_SPEED_STEP``, ∂H/∂T = R f(x(T/2))/2 as in ``map_jacobian``. Its
+        of ±``LINEAR_SPEED_STEP``, ∂H/∂T from ``shooting.period_rate``. Its
         error is of the order of the orbit's amplitude; the corrector's Broyden updates and
         the full Jacobian at the first orbit take over from it."""
         x0, period, speed, p = self.split(u)
@@ -265,7 +265,7 @@ class _Continuation:
         by_speed = (half_map(speed + delta) - half_map(speed - delta)) @ (x0 - centre) / (2 * delta)
         scale = self.scale
         states = half_map(speed) * scale[None, :] / scale[:, None]
-        rate = 0.5 * shooting.reflect(model.derivatives(run.end, p, run.end_mode)) / scale
+        rate = shooting.period_rate(run, p) / scale
         return self._residual_jacobian(u, states, rate, by_speed * SPEED_SCALE / scale)
 
     def _residual_jacobian(self, u: np.ndarray, states: np.ndarray, rate: np.ndarray,
@@ -412,9 +412,9 @@ class _Tracer:
         """The orbit's amplitudes (a sampled map interval), residual, flange onsets and, given
         ∂H/∂x₀, its Floquet multipliers."""
         family = self.family
-        _, period, speed, p = family.split(state.u)
+        _, period, speed, _ = family.split(state.u)
         run = cast(shooting.HalfPeriod, state.run)  # only the Hopf start has no run
-        peaks = run.peaks if run.peaks is not None else self._peaks(run, period, p)
+        peaks = cast(np.ndarray, run.peaks)  # accepted runs are adaptive (``_correct``)
         amplitudes = {name: float(peaks[k]) for name, k in BODIES.items()}
         residual = float(np.max(np.abs(run.residual_state / family.scale)))
         point = OrbitPoint(
@@ -425,13 +425,6 @@ class _Tracer:
         if states_jacobian is not None:
             self.restate(states_jacobian, state, point)
         return point
-
-    def _peaks(self, run: shooting.HalfPeriod, period: float, p: np.ndarray) -> np.ndarray:
-        """max |x_k| over the map interval of a replayed run, from an adaptive run."""
-        family = self.family
-        return cast(np.ndarray, shooting.half_period(
-            run.start, run.mode, p, period, family.rtol, family.atol, family.max_step(period),
-            run.symmetric).peaks)
 
     def restate(self, states_jacobian: np.ndarray, state: _State,
                 point: OrbitPoint | None = None) -> None:

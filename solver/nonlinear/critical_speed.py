@@ -179,14 +179,15 @@ def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
     persists is tracked the same way (``_track_from_seeds``, the branch from the Hopf point
     attached), else the ramp's own result stands. Where the run below the stretch decays, a
     release from the least-damped mode below its end looks for another attractor
-    (``_released_below``)."""
+    (``_release_below``)."""
     diagram, below = _fold_from_attractors(spec, seeds)
     if diagram is None:
         tracked = _track_from_seeds(spec, seeds)
         shown = {"fold_speed": hopf_branch.fold_speed, "bifurcation": hopf_branch}
         return (ramp if tracked is None else tracked).model_copy(update=shown)
-    tracked = (_released_below(spec, diagram.critical_speed) if below is None
-               else track_hunting(spec, _end_of(below, below.speed)))
+    start = _release_below(spec, diagram.critical_speed) if below is None else (
+        _end_of(below, below.speed))
+    tracked = None if start is None else track_hunting(spec, start)
     if tracked is None or tracked.critical_speed is None:  # the hunting below decayed
         return NonlinearCriticalSpeed(
             critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
@@ -225,26 +226,23 @@ def track_hunting(spec: FreightWagonSpec, start: Attractor) -> NonlinearCritical
     for _ in range(MAX_HOPS):
         if tracked.critical_speed is None:
             break
-        release, _ = settle_on_limit_cycle(spec, tracked.critical_speed - HOP)
-        if not _hunts(release):
+        release = _release_below(spec, tracked.critical_speed)
+        if release is None:
             break
-        lower = _long_run_ramp(spec, _end_of(release, release.speed))
+        lower = _long_run_ramp(spec, release)
         if lower.critical_speed is None or lower.critical_speed >= tracked.critical_speed:
             break
         tracked = lower.model_copy(update={"branch": tracked.branch + lower.branch})
     return tracked.model_copy(update={"method": "tracking"})
 
 
-def _released_below(spec: FreightWagonSpec, speed: float) -> NonlinearCriticalSpeed | None:
-    """Where the hunting decays just below the end of the lowest stable stretch, the wagon
-    released ``HOP`` m/s lower from its least-damped mode, as below a tracked end
-    (``track_hunting``): if it hunts there (another attractor: at K_PX 3e7 N/m the 1.6 Hz
-    flange cycle of the carbody's lateral mode, which hunts down to ≈26 m/s while the
-    2 Hz cycle's stretch ends at 40.8), that hunting tracked down; else None."""
+def _release_below(spec: FreightWagonSpec, speed: float) -> Attractor | None:
+    """The end of a release from the least-damped mode ``HOP`` m/s below ``speed`` (where a
+    tracked hunting or a stable stretch ended), if it hunts there: another attractor (at
+    K_PX 3e7 N/m the 1.6 Hz flange cycle of the carbody's lateral mode, which hunts down to
+    ≈26 m/s while the 2 Hz cycle's stretch ends at 40.8); else None."""
     release, _ = settle_on_limit_cycle(spec, speed - HOP)
-    if not _hunts(release):
-        return None
-    return track_hunting(spec, _end_of(release, release.speed))
+    return _end_of(release, release.speed) if _hunts(release) else None
 
 
 def _track_from_seeds(spec: FreightWagonSpec, seeds: list[Attractor]

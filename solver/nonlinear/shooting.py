@@ -231,9 +231,15 @@ def map_jacobian(run: HalfPeriod, p: np.ndarray, period: float, scale: np.ndarra
     row = _differences(run, p, period, base, np.zeros((1, S.N_STATES)), params_step,
                        np.array([delta_v]))[0]
     speed = run.closing(row) * speed_scale
-    rate = duration(1.0, run.symmetric) * run.closing(model.derivatives(run.end, p,
-                                                                        run.end_mode))
-    return states / scale[:, None], rate / scale, speed / scale
+    return states / scale[:, None], period_rate(run, p) / scale, speed / scale
+
+
+def period_rate(run: HalfPeriod, p: np.ndarray) -> np.ndarray:
+    """∂H/∂T per unit of T (SI): R f(x(T/2))/2 for the half-period map, f(x(T)) for the
+    full-period one (exact: the run's end moves along the flow)."""
+    rate: np.ndarray = duration(1.0, run.symmetric) * run.closing(
+        model.derivatives(run.end, p, run.end_mode))
+    return rate
 
 
 CLUSTER = 0.05
