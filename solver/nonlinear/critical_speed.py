@@ -177,18 +177,21 @@ def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
     stops (``method="tracking"``, the stretch attached as ``bifurcation``, the tracking runs
     as ``branch``). Without a stretch, the hunting of the lowest of the ramp's cycles that
     persists is tracked the same way (``_track_from_seeds``, the branch from the Hopf point
-    attached), else the ramp's own result stands. Where the run below the stretch decays, a
-    release from the least-damped mode below its end looks for another attractor
+    attached), else the ramp's own result stands. Where the hunting below the stretch decays
+    (within that run, or over the tracking's first long run: C_PX 10 kN·s/m, K_PX 3e7 N/m),
+    a release from the least-damped mode below its end looks for another attractor
     (``_release_below``)."""
     diagram, below = _fold_from_attractors(spec, seeds)
     if diagram is None:
         tracked = _track_from_seeds(spec, seeds)
         shown = {"fold_speed": hopf_branch.fold_speed, "bifurcation": hopf_branch}
         return (ramp if tracked is None else tracked).model_copy(update=shown)
-    start = _release_below(spec, diagram.critical_speed) if below is None else (
-        _end_of(below, below.speed))
-    tracked = None if start is None else track_hunting(spec, start)
-    if tracked is None or tracked.critical_speed is None:  # the hunting below decayed
+    tracked = None if below is None else track_hunting(spec, _end_of(below, below.speed))
+    if tracked is None or tracked.critical_speed is None:
+        # the hunting below decayed, within the run or over the tracking's first long run
+        release = _release_below(spec, diagram.critical_speed)
+        tracked = None if release is None else track_hunting(spec, release)
+    if tracked is None or tracked.critical_speed is None:
         return NonlinearCriticalSpeed(
             critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
             linear_critical_speed=diagram.hopf_speed, branch=ramp.branch,

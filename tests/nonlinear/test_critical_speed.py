@@ -176,3 +176,43 @@ def test_without_a_stable_stretch_the_lowest_persisting_cycle_is_tracked(monkeyp
     assert result.critical_speed == 50.52 and tried == [50.21, 50.52]
     monkeypatch.setattr(module, "track_hunting", lambda spec, start: track(spec, seeds[0]))
     assert module._track_from_seeds(None, seeds) is None
+
+
+def test_a_stretch_whose_hunting_below_decays_on_tracking_releases_below_its_end(monkeypatch):
+    """``_from_ramp``'s control flow with the simulations replaced (the real case, C_PX 10
+    kN·s/m, K_PX 3e7 N/m, takes 12 minutes: the 2 Hz stretch ends at 40.96 m/s, the 32-s run
+    below it still hunts but the tracking's first long run decays, and a release 0.1 m/s
+    below the end hunts on the 1.6 Hz carbody-mode cycle). A decay over the tracking counts
+    as a decay below the stretch: the release below its end is made and its hunting tracked;
+    without it the stretch's end stands."""
+    module = importlib.import_module("solver.nonlinear.critical_speed")
+    stretch = SimpleNamespace(critical_speed=40.96, hopf_speed=84.6, fold_speed=None)
+    below = SimpleNamespace(speed=40.86, final_state=np.zeros(1), final_mode=np.zeros(1))
+    monkeypatch.setattr(module, "_fold_from_attractors", lambda spec, seeds: (stretch, below))
+    monkeypatch.setattr(module, "NonlinearCriticalSpeed", SimpleNamespace)
+    tracked = []
+
+    def track(spec, start):
+        tracked.append(round(start.speed, 2))
+        end = None if start.speed == 40.86 and len(tracked) == 1 else 26.3
+        return NonlinearCriticalSpeed(critical_speed=end, linear_critical_speed=84.6,
+                                      method="tracking")
+
+    released = []
+
+    def release(spec, speed):
+        released.append(round(speed, 2))
+        return Attractor(np.zeros(1), np.zeros(1), speed)
+
+    monkeypatch.setattr(module, "track_hunting", track)
+    monkeypatch.setattr(module, "_release_below",
+                        lambda spec, speed: release(spec, speed - module.HOP))
+    ramp = SimpleNamespace(branch=[])
+    result = module._from_ramp(None, None, ramp, [])
+    assert released == [40.86] and tracked == [40.86, 40.86]
+    assert result.critical_speed == 26.3 and result.method == "tracking"
+    monkeypatch.setattr(module, "_release_below", lambda spec, speed: None)
+    tracked.clear()
+    result = module._from_ramp(None, None, ramp, [])
+    assert tracked == [40.86] and result.critical_speed == 40.96
+    assert result.method == "continuation"
