@@ -194,7 +194,7 @@ def test_a_stretch_whose_hunting_below_decays_on_tracking_releases_below_its_end
 
     def track(spec, start):
         tracked.append(round(start.speed, 2))
-        end = None if start.speed == 40.86 and len(tracked) == 1 else 26.3
+        end = None if len(tracked) == 1 else 26.3  # the run below's track decays
         return NonlinearCriticalSpeed(critical_speed=end, linear_critical_speed=84.6,
                                       method="tracking")
 
