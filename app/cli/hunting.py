@@ -201,7 +201,7 @@ def _history_table(result: SimulationResult, units: Units) -> Table:
 
 BRANCH = [Column("speed", "m/s", digits=".2f"), Column("amplitude", "m", digits=".3f"),
           Column("frequency", "Hz", digits=".2f"), Column("branch"),
-          Column("flange contacts")]
+          Column("flange contacts"), Column("hunting")]
 
 
 def _branch_columns(units: Units) -> list[Column]:
@@ -211,7 +211,7 @@ def _branch_columns(units: Units) -> list[Column]:
 
 def _branch_table(result: NonlinearCriticalSpeed, units: Units) -> Table:
     rows = [[p.speed, p.amplitude, p.frequency or None,
-             "limit cycle" if p.persistent else "decaying", p.flange_contacts]
+             "limit cycle" if p.persistent else "decaying", p.flange_contacts, p.kind]
             for p in result.branch]
     return _branch_columns(units), rows
 
@@ -237,4 +237,12 @@ def _print_branch(result: NonlinearCriticalSpeed, units: Units) -> None:
                     if result.linear_critical_speed
                     else f"stable to {quantity(SpeedGrid().maximum, 'm/s', units, '.0f')}")
     echo(f"nonlinear critical speed {nonlinear_speed} (linear {linear_speed}); {result.method}")
+    other = result.coexisting
+    if result.hunting_kind is not None:
+        echo(f"{result.hunting_kind} hunting")
+    if other is not None:
+        length = "mm" if units is Units.si else "in"
+        echo(f"{other.kind} hunting below it: met at {quantity(other.found_at, 'm/s', units)} "
+             f"(carbody {quantity(other.carbody_amplitude, 'm', units, '.1f', length)}), "
+             f"stops at {quantity(other.lowest_speed, 'm/s', units)}")
     print_table(*_branch_table(result, units), units)

@@ -35,7 +35,7 @@ def study(
     """Run a parameter study locally and write its table and plots."""
     from app.plots.render import render
     from app.plots.study import Field, study_plots
-    from app.studies.service import csv_table
+    from app.studies.service import csv_table, table_kind
     from solver.studies import CURVE_FIELDS, TARGET_FIELD, evaluate
 
     resolved = _load(file)
@@ -53,7 +53,8 @@ def study(
         {"kind": kind, "axes": [a.model_dump() for a in axes], "results": rows}, indent=1))
     solved = None if options.solve_for is None else (options.solve_for.field,
                                                      options.solve_for.unit or "1")
-    (out / "results.csv").write_text(csv_table(kind, axes, rows, units.value, solved))
+    (out / "results.csv").write_text(
+        csv_table(table_kind(kind, options), axes, rows, units.value, solved))
     fields = [Field(a.field, a.unit) for a in axes]
     plots = study_plots(kind, fields, rows, units.value, frozenset(CURVE_FIELDS), TARGET_FIELD)
     for name, plot in plots.items():

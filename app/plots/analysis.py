@@ -20,7 +20,7 @@ from matplotlib.figure import Figure
 from app.plots.render import Plot, new_figure, unique_legend
 from app.plots.units import ANGLE, FORCE, LENGTH, SMALL_ANGLE, SPEED, WORK, UnitSystem
 from solver.curving.result import CurvingResult
-from solver.nonlinear.result import NonlinearCriticalSpeed
+from solver.nonlinear.result import CoexistingHunting, NonlinearCriticalSpeed
 from solver.stability.result import ModeComponent, StabilityResult, TrackedMode
 from solver.stability.tracking import HUNTING
 
@@ -167,14 +167,17 @@ def _bars(ax: Axes, components: list[ModeComponent], amplitudes: npt.ArrayLike,
 def bifurcation_diagram(result: NonlinearCriticalSpeed, units: UnitSystem = "si") -> Figure:
     """Leading-wheelset limit-cycle amplitude at every speed of the ramp-down, persisting and
     decaying runs marked, with the nonlinear critical speed and the linear Hopf point; for a
-    continuation result the followed orbit branch (``app.plots.bifurcation``, SI), and for a
-    tracking result the long runs below it and where the hunting stops."""
+    continuation result the followed orbit branch (``app.plots.bifurcation``, SI), for a
+    tracking result the long runs below it and where the hunting stops, and the hunting of
+    the other kind met below the critical speed, if any."""
     if result.bifurcation is not None:
         from app.plots.bifurcation import bifurcation_figure
 
         figure = bifurcation_figure(result.bifurcation)
         if result.method == "tracking":
             _add_tracking(figure.axes[0], result)
+        if result.coexisting is not None:
+            _add_coexisting(figure.axes[0], result.coexisting)
         return figure
     fig = new_figure()
     ax = fig.add_subplot()
@@ -206,6 +209,19 @@ def _add_tracking(axis: Axes, result: NonlinearCriticalSpeed) -> None:
     if result.critical_speed is not None:
         axis.axvline(result.critical_speed, color="C1", lw=0.8,
                      label=f"hunting stops {result.critical_speed:.2f} m/s")
+    unique_legend(axis)
+
+
+def _add_coexisting(axis: Axes, other: CoexistingHunting) -> None:
+    """The long runs that tracked the coexisting hunting down (leading wheelset, mm),
+    hunting ones as diamonds, and the speed where it stops."""
+    for persistent, marker, label in ((True, "d", f"{other.kind} hunting (long runs)"),
+                                      (False, "x", f"{other.kind} hunting decayed")):
+        points = [b for b in other.branch if b.persistent == persistent]
+        axis.plot([b.speed for b in points], [b.amplitude * 1e3 for b in points], marker,
+                  color="C4", label=label, mfc="none")
+    axis.axvline(other.lowest_speed, color="C4", lw=0.8, ls=":",
+                 label=f"{other.kind} hunting stops {other.lowest_speed:.2f} m/s")
     unique_legend(axis)
 
 

@@ -132,6 +132,14 @@ class ResultRow(BaseModel):
     )
     linear_critical_speed: float | None = Field(
         default=None, description="Nonlinear stability: Hopf point of the linearisation, m/s")
+    truck_hunting_speed: float | None = Field(
+        default=None, description="Nonlinear stability: lowest speed of the truck hunting "
+                                  "found (the critical speed if truck hunting is what the "
+                                  "wagon has above the Hopf point, else the coexisting "
+                                  "hunting's), m/s; null if none was met")
+    body_hunting_speed: float | None = Field(
+        default=None, description="Nonlinear stability: the same for body hunting (the "
+                                  "carbody holds most of the cycle's kinetic energy), m/s")
     frequency_at_critical: float | None = Field(
         default=None, description="Stability: frequency of the critical mode, Hz")
     lead_angle_of_attack: float | None = Field(

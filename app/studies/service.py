@@ -30,6 +30,7 @@ from app.studies.schemas import (
     StudySummary,
 )
 from app.vehicles import Vehicle, check_spec_family, with_resolved_model
+from solver.options import NonlinearOptions
 from solver.studies import StudyOptions
 
 
@@ -254,8 +255,19 @@ OUTPUTS = {
     "curving": CURVING_OUTPUTS,
     "tradeoff": STABILITY_OUTPUTS + CURVING_OUTPUTS,
     "target": [("solved_value", "1"), ("critical_speed", "m/s")],
+    "stability.nonlinear": [("critical_speed", "m/s"), ("linear_critical_speed", "m/s"),
+                            ("truck_hunting_speed", "m/s"), ("body_hunting_speed", "m/s")],
 }
-"""Outputs of each study kind, as CSV columns (name, SI unit in the header)."""
+"""Outputs of each study table (``table_kind``), as CSV columns (name, SI unit in the
+header)."""
+
+
+def table_kind(kind: str, options: StudyOptions) -> str:
+    """The key of a study's outputs in ``OUTPUTS``: its kind, or ``stability.nonlinear`` for
+    a stability study by the nonlinear method (Hopf point and body hunting beside the
+    critical speed, no frequency)."""
+    nonlinear = isinstance(options.stability, NonlinearOptions)
+    return "stability.nonlinear" if kind == "stability" and nonlinear else kind
 
 
 def csv_lines(db: Database, study_id: str, units: UnitSystem = "si") -> Iterator[str]:
@@ -267,8 +279,8 @@ def csv_lines(db: Database, study_id: str, units: UnitSystem = "si") -> Iterator
         options = StudyOptions.model_validate(study.options)
         solved = None if options.solve_for is None else (
             options.solve_for.field, options.solve_for.unit or "1")
-        table = CsvTable(study.kind, [ResolvedAxis.model_validate(a) for a in study.axes],
-                         units, solved)
+        table = CsvTable(table_kind(study.kind, options),
+                         [ResolvedAxis.model_validate(a) for a in study.axes], units, solved)
     return _csv_rows(db, study_id, table)
 
 
@@ -289,7 +301,8 @@ def csv_table(kind: str, axes: list[ResolvedAxis], rows: list[dict[str, Any]],
 
 @dataclass(frozen=True)
 class CsvTable:
-    """CSV of a study: index, one column per axis, the kind's outputs, error; every header
+    """CSV of a study: index, one column per axis, the outputs of its ``table_kind``, error;
+    every header
     ``field [unit]`` in the display unit of ``units`` (a target study's solved value is
     headed by the solved field, ``solved = (field, SI unit)``)."""
 

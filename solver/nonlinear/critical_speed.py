@@ -18,6 +18,16 @@ where a fold was found from the Hopf point: tracked from the lowest of its cycle
 persists over a 32-s run, it can outlive that fold (preset: fold 40.37 m/s, the hunting
 stops at 39.93), and the critical speed is the lowest speed of sustained hunting.
 
+Every cycle is truck or body hunting (Garg & Dukkipati ch. 7, seed 002; a body-hunting
+cycle has most of its kinetic energy in the carbody, ``solver.nonlinear.hunting_kind``).
+The critical speed follows one kind: that of the ramp's first cycle, just above the Hopf
+point (``hunting_kind``: truck hunting on the preset, body hunting at K_PY 1e6 N/m, where
+the carbody-sway mode goes unstable first). A cycle of the other kind neither holds a ramp
+nor counts as an attractor below a stretch. It is reported beside the critical speed
+(``coexisting``): a release from the least-damped mode 0.1 m/s below the critical speed
+that lands on it is tracked down to where it stops (at K_PX 3e7 N/m the 1.6 Hz
+carbody-sway flange cycle, ≈26 m/s, below truck hunting that ends at 40.6-41.0 m/s).
+
 ``method="ramp"`` (speed ramp-down in steps, a numerical continuation of the stable hunting cycle):
 1. at ``speed_start`` the wagon is released from its linear hunting mode shape (least-damped
    eigenvector) scaled so that the largest wheelset excursion is 0.9 y_FC, and run in
@@ -50,10 +60,11 @@ from solver.nonlinear.continuation import (
     BifurcationDiagram,
     bifurcation_diagram,
 )
+from solver.nonlinear.hunting_kind import HuntingKind
 from solver.nonlinear.limit_cycle import Oscillation
 from solver.nonlinear.linear_model import linear_critical_speed
 from solver.nonlinear.linearization import least_damped_mode, linearize
-from solver.nonlinear.result import BranchPoint, NonlinearCriticalSpeed
+from solver.nonlinear.result import BranchPoint, CoexistingHunting, NonlinearCriticalSpeed
 from solver.nonlinear.shooting import ShootingError
 from solver.nonlinear.simulation import SimulationResult, centred_state, simulate
 from solver.spec.freight import FreightWagonSpec
@@ -94,9 +105,12 @@ def settle_on_limit_cycle(
 
 def _point(run: SimulationResult, persistent: bool) -> BranchPoint:
     cycle = _cycle(run)
+    carbody = run.carbody_cycle
     return BranchPoint(speed=run.speed, amplitude=cycle.amplitude, frequency=cycle.frequency,
                        persistent=persistent,
-                       flange_contacts=sum(e.kind == "onset" for e in run.flange_events))
+                       flange_contacts=sum(e.kind == "onset" for e in run.flange_events),
+                       carbody_amplitude=None if carbody is None else carbody.amplitude,
+                       carbody_energy_share=run.carbody_energy_share, kind=run.hunting_kind)
 
 
 def critical_speed(
@@ -137,17 +151,52 @@ def critical_speed(
                                       method="continuation")
     seeds: list[Attractor] = []
     ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
-    seeds.sort(key=lambda seed: seed.speed)
-    if not diagram.stopped.startswith(CRITICAL_SPEED_FOUND):
-        return _from_ramp(spec, diagram, ramp, seeds)
-    return _lowest_hunting(spec, NonlinearCriticalSpeed(
+    hopf_fold = NonlinearCriticalSpeed(
         critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
         branch=ramp.branch, method="continuation", fold_speed=diagram.fold_speed,
-        bifurcation=diagram), seeds)
+        bifurcation=diagram) if diagram.stopped.startswith(CRITICAL_SPEED_FOUND) else None
+    kind = ramp.hunting_kind
+    if kind is None:  # the ramp found no cycle, so there is nothing to follow below
+        return hopf_fold or ramp.model_copy(update={"fold_speed": diagram.fold_speed,
+                                                    "bifurcation": diagram})
+    seeds.sort(key=lambda seed: seed.speed)
+    result = (_lowest_hunting(spec, hopf_fold, seeds, kind) if hopf_fold
+              else _from_ramp(spec, diagram, ramp, seeds, kind))
+    coexisting = (None if result.critical_speed is None
+                  else coexisting_hunting(spec, result.critical_speed, OTHER_KIND[kind]))
+    return result.model_copy(update={"hunting_kind": kind, "coexisting": coexisting})
+
+
+OTHER_KIND: dict[HuntingKind, HuntingKind] = {"truck": "body", "body": "truck"}
+
+
+def coexisting_hunting(spec: FreightWagonSpec, speed: float, kind: HuntingKind
+                       ) -> CoexistingHunting | None:
+    """Hunting of ``kind`` reached by a release from the least-damped mode ``HOP`` m/s below
+    ``speed`` (the critical speed, whose hunting is of the other kind), tracked down to
+    where it stops (``track_hunting``); None if the release decays, climbs the flange or
+    hunts with the other kind, or the first long run leaves ``kind``.
+
+    The same probe as the one that looks for a lower attractor below a stable stretch
+    (``_release_below``), so the search costs one release more where it meets nothing. It is
+    not a search over disturbances: on the preset this release climbs the flange while a
+    carbody-sway release of 40–60 mm reaches body hunting from 20.86 m/s up
+    (docs/validation.md, session 8)."""
+    release = _release_below(spec, speed, kind)
+    if release is None:
+        return None
+    tracked = track_hunting(spec, release, kind)
+    if tracked.critical_speed is None:
+        return None
+    found = tracked.branch[0]
+    return CoexistingHunting(kind=kind, lowest_speed=tracked.critical_speed,
+                             found_at=found.speed, frequency=found.frequency,
+                             carbody_amplitude=cast(float, found.carbody_amplitude),
+                             branch=tracked.branch)
 
 
 def _lowest_hunting(spec: FreightWagonSpec, result: NonlinearCriticalSpeed,
-                    seeds: list[Attractor]) -> NonlinearCriticalSpeed:
+                    seeds: list[Attractor], kind: HuntingKind) -> NonlinearCriticalSpeed:
     """``result``, unless the hunting that the ramp brings from above persists below its
     critical speed: then that hunting tracked down (``_track_from_seeds``: from the lowest
     of the ramp's cycles that persists over a 32-s run), with ``result``'s fold and diagram
@@ -161,7 +210,7 @@ def _lowest_hunting(spec: FreightWagonSpec, result: NonlinearCriticalSpeed,
     8-s ramp's lowest cycles often decay over 32 s (its criterion is biased low next to a
     fold), so the tracking may start above the fold, as a long-run ramp would."""
     limit = cast(float, result.critical_speed)
-    tracked = _track_from_seeds(spec, seeds)
+    tracked = _track_from_seeds(spec, seeds, kind)
     if tracked is None or cast(float, tracked.critical_speed) >= limit - TRACK_TOLERANCE:
         return result
     return tracked.model_copy(update={"fold_speed": result.fold_speed,
@@ -169,7 +218,8 @@ def _lowest_hunting(spec: FreightWagonSpec, result: NonlinearCriticalSpeed,
 
 
 def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
-               ramp: NonlinearCriticalSpeed, seeds: list[Attractor]) -> NonlinearCriticalSpeed:
+               ramp: NonlinearCriticalSpeed, seeds: list[Attractor],
+               kind: HuntingKind) -> NonlinearCriticalSpeed:
     """The continuation from the ramp's cycles (``seeds``, lowest first;
     ``_fold_from_attractors``). If the wagon still hunts below the lowest stretch without a
     stable periodic orbit (quasi-periodic or chaotic flange cycles), that hunting is
@@ -179,18 +229,19 @@ def _from_ramp(spec: FreightWagonSpec, hopf_branch: BifurcationDiagram,
     persists is tracked the same way (``_track_from_seeds``, the branch from the Hopf point
     attached), else the ramp's own result stands. Where the hunting below the stretch decays
     (within that run, or over the tracking's first long run: C_PX 10 kN·s/m, K_PX 3e7 N/m),
-    a release from the least-damped mode below its end looks for another attractor
-    (``_release_below``)."""
-    diagram, below = _fold_from_attractors(spec, seeds)
+    a release from the least-damped mode below its end looks for another attractor of the
+    same ``kind`` (``_release_below``)."""
+    diagram, below = _fold_from_attractors(spec, seeds, kind)
     if diagram is None:
-        tracked = _track_from_seeds(spec, seeds)
+        tracked = _track_from_seeds(spec, seeds, kind)
         shown = {"fold_speed": hopf_branch.fold_speed, "bifurcation": hopf_branch}
         return (ramp if tracked is None else tracked).model_copy(update=shown)
-    tracked = None if below is None else track_hunting(spec, _end_of(below, below.speed))
+    tracked = (None if below is None
+               else track_hunting(spec, _end_of(below, below.speed), kind))
     if tracked is None or tracked.critical_speed is None:
         # the hunting below decayed, within the run or over the tracking's first long run
-        release = _release_below(spec, diagram.critical_speed)
-        tracked = None if release is None else track_hunting(spec, release)
+        release = _release_below(spec, diagram.critical_speed, kind)
+        tracked = None if release is None else track_hunting(spec, release, kind)
     if tracked is None or tracked.critical_speed is None:
         return NonlinearCriticalSpeed(
             critical_speed=min(diagram.critical_speed, diagram.hopf_speed),
@@ -209,7 +260,8 @@ TRACK_TOLERANCE = 0.05
 """m/s: the bracket of the speed where the tracked hunting stops is bisected to this."""
 
 
-def track_hunting(spec: FreightWagonSpec, start: Attractor) -> NonlinearCriticalSpeed:
+def track_hunting(spec: FreightWagonSpec, start: Attractor,
+                  kind: HuntingKind) -> NonlinearCriticalSpeed:
     """Follow the hunting that ``start`` is on down in speed by a long-run ramp: runs of
     ``TRACK_DURATION`` s in steps of ``TRACK_STEP`` m/s, each from the end of the last, the
     last persisting and the first decaying speed bisected to ``TRACK_TOLERANCE``
@@ -225,41 +277,44 @@ def track_hunting(spec: FreightWagonSpec, start: Attractor) -> NonlinearCritical
     below the 2.0 Hz one that stops at 40.70 m/s), that hunting is tracked in turn, at most
     ``MAX_HOPS`` times. Returns ``method="tracking"``, the runs of every track as
     ``branch``."""
-    tracked = _long_run_ramp(spec, start)
+    tracked = _long_run_ramp(spec, start, kind)
     for _ in range(MAX_HOPS):
         if tracked.critical_speed is None:
             break
-        release = _release_below(spec, tracked.critical_speed)
+        release = _release_below(spec, tracked.critical_speed, kind)
         if release is None:
             break
-        lower = _long_run_ramp(spec, release)
+        lower = _long_run_ramp(spec, release, kind)
         if lower.critical_speed is None or lower.critical_speed >= tracked.critical_speed:
             break
         tracked = lower.model_copy(update={"branch": tracked.branch + lower.branch})
     return tracked.model_copy(update={"method": "tracking"})
 
 
-def _release_below(spec: FreightWagonSpec, speed: float) -> Attractor | None:
+def _release_below(spec: FreightWagonSpec, speed: float,
+                   kind: HuntingKind) -> Attractor | None:
     """The end of a release from the least-damped mode ``HOP`` m/s below ``speed`` (where a
-    tracked hunting or a stable stretch ended), if it hunts there: another attractor (at
-    K_PX 3e7 N/m the 1.6 Hz flange cycle of the carbody's lateral mode, which hunts down to
-    ≈26 m/s while the 2 Hz cycle's stretch ends at 40.8); else None."""
+    tracked hunting or a stable stretch ended), if it hunts there with ``kind``: another
+    attractor; else None. At K_PX 3e7 N/m the release below the 2 Hz truck cycle's stretch
+    (which ends at 40.8 m/s) lands on a 1.6 Hz flange cycle of the carbody's sway mode,
+    body hunting, which goes on down to ≈26 m/s (``coexisting_hunting``)."""
     release, _ = settle_on_limit_cycle(spec, speed - HOP)
-    return _end_of(release, release.speed) if _hunts(release) else None
+    return _end_of(release, release.speed) if _hunts(release, kind) else None
 
 
-def _track_from_seeds(spec: FreightWagonSpec, seeds: list[Attractor]
+def _track_from_seeds(spec: FreightWagonSpec, seeds: list[Attractor], kind: HuntingKind
                       ) -> NonlinearCriticalSpeed | None:
     """``track_hunting`` from the lowest of the ramp's cycles whose hunting persists over a
     first long run (next to the 8-s ramp's end a slowly decaying run passes for a cycle:
     C_PX 10 kN·s/m, K_PX 1e7 N/m, where no stable periodic orbit converges), or None."""
-    tracks = (track_hunting(spec, seed) for seed in seeds)
+    tracks = (track_hunting(spec, seed, kind) for seed in seeds)
     return next((track for track in tracks if track.critical_speed is not None), None)
 
 
-def _long_run_ramp(spec: FreightWagonSpec, start: Attractor) -> NonlinearCriticalSpeed:
+def _long_run_ramp(spec: FreightWagonSpec, start: Attractor,
+                   kind: HuntingKind) -> NonlinearCriticalSpeed:
     return ramp_critical_speed(spec, speed_step=TRACK_STEP, tolerance=TRACK_TOLERANCE,
-                               duration=TRACK_DURATION, start=start)
+                               duration=TRACK_DURATION, start=start, kind=kind)
 
 
 SEED_SETTLE = 32.0
@@ -275,7 +330,7 @@ MAX_HOPS = 5
 """Stable stretches followed, one below the other."""
 
 
-def _stable_branch(spec: FreightWagonSpec, seed: Attractor
+def _stable_branch(spec: FreightWagonSpec, seed: Attractor, kind: HuntingKind
                    ) -> tuple[BifurcationDiagram | None, SimulationResult]:
     """The branch of the periodic orbit next to the cycle that a ``SEED_SETTLE``-s run from
     ``seed`` (at its speed) hunts on, followed down until a stretch of stable orbits ends;
@@ -285,7 +340,7 @@ def _stable_branch(spec: FreightWagonSpec, seed: Attractor
     run decays or climbs, Newton fails or no stable orbit is met."""
     settled = simulate(spec, seed.speed, SEED_SETTLE, initial_state=seed.state,
                        initial_mode=seed.mode)
-    if not _hunts(settled):
+    if not _hunts(settled, kind):
         return None, settled  # no cycle here (a ramp run of 8 s can be a slow decay)
     start = _end_of(settled, seed.speed)
     try:
@@ -297,12 +352,13 @@ def _stable_branch(spec: FreightWagonSpec, seed: Attractor
     return diagram, settled
 
 
-def _hunts(run: SimulationResult) -> bool:
-    """The run ends on a persisting cycle (without a flange climb)."""
-    return _cycle(run).persistent and not run.climbed
+def _hunts(run: SimulationResult, kind: HuntingKind) -> bool:
+    """The run ends on a persisting cycle of ``kind`` (truck or body hunting,
+    ``solver.nonlinear.hunting_kind``) without a flange climb."""
+    return run.hunting_kind == kind
 
 
-def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
+def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor], kind: HuntingKind
                           ) -> tuple[BifurcationDiagram | None, SimulationResult | None]:
     """The lowest stretch of stable hunting orbits reached from the ramp's cycles.
 
@@ -317,16 +373,16 @@ def _fold_from_attractors(spec: FreightWagonSpec, seeds: list[Attractor]
     still hunts without a stable periodic orbit to follow — K_PX 1e7 below 50.38 m/s;
     K_PX 3e7 below 40.83 m/s, where it is a modulated, quasi-periodic flange cycle — else
     None: the run decayed and the stretch's end is the critical speed)."""
-    branches = (_stable_branch(spec, seed) for seed in seeds[:SEED_TRIES])
+    branches = (_stable_branch(spec, seed, kind) for seed in seeds[:SEED_TRIES])
     found = next((branch for branch in branches if branch[0] is not None), None)
     if found is None:
         return None, None
     diagram, settled = cast(BifurcationDiagram, found[0]), found[1]
     for _ in range(MAX_HOPS):
         below = _end_of(settled, diagram.critical_speed - HOP)
-        lower, run = _stable_branch(spec, below)
+        lower, run = _stable_branch(spec, below, kind)
         if lower is None:
-            return diagram, run if _hunts(run) else None
+            return diagram, run if _hunts(run, kind) else None
         if lower.critical_speed >= diagram.critical_speed:
             return diagram, run
         diagram, settled = lower, run
@@ -338,9 +394,9 @@ def _end_of(run: SimulationResult, speed: float) -> Attractor:
     return Attractor(cast(np.ndarray, run.final_state), cast(np.ndarray, run.final_mode), speed)
 
 
-def _add_seed(seeds: list[Attractor], run: SimulationResult) -> None:
-    """Append the end of ``run`` to ``seeds`` if it is on a persisting cycle."""
-    if _hunts(run):
+def _add_seed(seeds: list[Attractor], run: SimulationResult, kind: HuntingKind) -> None:
+    """Append the end of ``run`` to ``seeds`` if it is on a persisting cycle of ``kind``."""
+    if _hunts(run, kind):
         seeds.append(_end_of(run, run.speed))
 
 
@@ -354,6 +410,7 @@ def ramp_critical_speed(
     speed_min: float = 5.0,
     seeds: list[Attractor] | None = None,
     start: Attractor | None = None,
+    kind: HuntingKind | None = None,
 ) -> NonlinearCriticalSpeed:
     """Nonlinear critical speed (m/s) and the stable branch of the bifurcation diagram by the
     speed ramp-down.
@@ -365,6 +422,12 @@ def ramp_critical_speed(
     state of every persisting cycle is appended to it (starts for the continuation). Given
     ``start``, the ramp begins with a run of ``duration`` s from that state at its speed
     instead of a release from the hunting mode (``track_hunting``).
+
+    Only cycles of one ``kind`` hold (``solver.nonlinear.hunting_kind``; default: the kind
+    of the first cycle, ``hunting_kind`` of the result): a truck-hunting ramp that lands on
+    body hunting below the Hopf point has reached its end; above the Hopf point every run
+    without a flange climb holds, as the centred state is unstable there. A ramp from
+    ``start`` with ``kind`` given must begin on a cycle of that kind.
     """
     seeds = [] if seeds is None else seeds
     linear = linear_critical_speed(spec).critical_speed
@@ -374,24 +437,27 @@ def ramp_critical_speed(
     first = (simulate(spec, top, duration, initial_state=start.state, initial_mode=start.mode,
                       window=0.5 * duration) if start
              else settle_on_limit_cycle(spec, top, duration, settle)[0])
-    branch = [_point(first, _cycle(first).persistent)]
-    if not _cycle(first).persistent:
-        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
-                                      branch=branch)
-    _add_seed(seeds, first)
-    last = first
+    followed: HuntingKind | None = kind or first.hunting_kind
 
     def holds(run: SimulationResult) -> bool:
         # linear is None with an explicit speed_start on a linearly stable wagon: then only
         # a persisting cycle holds (no speed is known to be above the Hopf point)
         above_hopf = linear is not None and run.speed > linear
-        return not run.climbed and (_cycle(run).persistent or above_hopf)
+        return run.hunting_kind == followed or (above_hopf and not run.climbed)
+
+    started = first.hunting_kind == followed if start else _cycle(first).persistent
+    branch = [_point(first, started)]
+    if not started or followed is None:
+        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
+                                      branch=branch)
+    _add_seed(seeds, first, followed)
+    last = first
 
     def step(speed: float) -> SimulationResult:
         run = simulate(spec, speed, duration, initial_state=last.final_state,
                        initial_mode=last.final_mode, window=0.5 * duration)
         branch.append(_point(run, holds(run)))
-        _add_seed(seeds, run)
+        _add_seed(seeds, run, followed)
         return run
 
     upper, lower = top, None
@@ -405,7 +471,7 @@ def ramp_critical_speed(
         speed -= speed_step
     if lower is None:
         return NonlinearCriticalSpeed(critical_speed=upper, linear_critical_speed=linear,
-                                      branch=branch)
+                                      branch=branch, hunting_kind=followed)
     while upper - lower > tolerance:
         middle = 0.5 * (upper + lower)
         run = step(middle)
@@ -415,4 +481,4 @@ def ramp_critical_speed(
             lower = middle
     branch.sort(key=lambda point: -point.speed)
     return NonlinearCriticalSpeed(critical_speed=upper, linear_critical_speed=linear,
-                                  branch=branch)
+                                  branch=branch, hunting_kind=followed)

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from solver.nonlinear.hunting_kind import coordinate_mass
 from solver.nonlinear.linearization import linearize
 from solver.nonlinear.states import coordinate_labels
 from solver.spec.freight import FreightWagonSpec
@@ -48,14 +49,7 @@ class FirstOrderSystem:
 def freight_wagon_model(spec: FreightWagonSpec) -> FirstOrderSystem:
     """The wagon's state matrix A(V) about the centred state (``linearize``)."""
     return FirstOrderSystem(tuple(coordinate_labels()), lambda v: linearize(spec, v)[0],
-                            _coordinate_mass(spec))
-
-
-def _coordinate_mass(spec: FreightWagonSpec) -> tuple[float, ...]:
-    """Mass or inertia of each of the wagon's 17 coordinates, in ``coordinate_labels`` order."""
-    w, t, c = spec.wheelset, spec.truck, spec.carbody
-    return ((w.mass,) * 4 + (w.yaw_inertia,) * 4 + (t.mass,) * 2 + (t.yaw_inertia,) * 2
-            + (spec.bolster.yaw_inertia,) * 2 + (c.mass, c.yaw_inertia, c.roll_inertia))
+                            coordinate_mass(spec))
 
 
 register(LinearFamily(

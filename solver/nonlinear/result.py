@@ -7,6 +7,7 @@ from typing import Literal
 from pydantic import BaseModel, Field
 
 from solver.nonlinear.continuation import BifurcationDiagram
+from solver.nonlinear.hunting_kind import HuntingKind
 
 
 class BranchPoint(BaseModel):
@@ -17,10 +18,36 @@ class BranchPoint(BaseModel):
         description="Limit-cycle amplitude of wheelset1.lateral at the end of the run, m")
     frequency: float | None = Field(description="Frequency of the cycle, Hz; null if none")
     persistent: bool = Field(
-        description="True where the motion persists (on a limit cycle, or above the linear "
-                    "critical speed, where the centred state is unstable), False where it "
-                    "decays")
+        description="True where the run holds the hunting it follows (of the result's "
+                    "hunting_kind, or of coexisting.kind for its runs; any motion above the "
+                    "linear critical speed, where the centred state is unstable), False where "
+                    "it decays or lands on the other kind (see kind)")
     flange_contacts: int = Field(description="Flange onsets during the run (count)")
+    carbody_amplitude: float | None = Field(
+        default=None, description="Amplitude of carbody.lateral over the same window, m")
+    carbody_energy_share: float | None = Field(
+        default=None, description="Carbody share of the kinetic energy over that window, -")
+    kind: HuntingKind | None = Field(
+        default=None, description="truck or body hunting (the carbody holds more than half "
+                                  "of the cycle's kinetic energy: body); null if the run "
+                                  "decays or climbs the flange")
+
+
+class CoexistingHunting(BaseModel):
+    """Hunting of the other kind below the critical speed (``solver.nonlinear.hunting_kind``;
+    at K_PX 3e7 N/m body hunting, the carbody-sway flange cycle, below truck hunting), met by
+    a release from the least-damped mode just below the critical speed and tracked down to
+    where it stops. For body hunting Garg & Dukkipati ch. 7 say it "occurs over a limited
+    speed range, with both upper and lower bounds"; the lower bound is found, the upper one
+    is not searched."""
+
+    kind: HuntingKind = Field(description="truck or body hunting")
+    lowest_speed: float = Field(description="Where the tracked hunting stops, m/s")
+    found_at: float = Field(description="Speed of the release that reached it, m/s")
+    frequency: float | None = Field(description="Its frequency at found_at, Hz")
+    carbody_amplitude: float = Field(description="Carbody lateral amplitude at found_at, m")
+    branch: list[BranchPoint] = Field(
+        default_factory=list, description="The long runs that tracked it down")
 
 
 class NonlinearCriticalSpeed(BaseModel):
@@ -30,8 +57,9 @@ class NonlinearCriticalSpeed(BaseModel):
     type: Literal["stability.nonlinear"] = Field(
         default="stability.nonlinear", description="Result type (discriminator)")
     critical_speed: float | None = Field(
-        description="Lowest speed with a persisting limit cycle, m/s; null if no cycle "
-                    "persists at the start speed")
+        description="Lowest speed of sustained hunting of the kind the wagon has just above "
+                    "the Hopf point (hunting_kind), m/s; null if no cycle persists at the "
+                    "start speed")
     linear_critical_speed: float | None = Field(
         description="Hopf point of the linearisation, m/s; null if linearly stable")
     branch: list[BranchPoint] = Field(
@@ -55,3 +83,15 @@ class NonlinearCriticalSpeed(BaseModel):
     bifurcation: BifurcationDiagram | None = Field(
         default=None, description="Continuation: the followed branch (orbits, folds, grazing "
                                   "contacts); also attached when the ramp stood in for it")
+    hunting_kind: HuntingKind | None = Field(
+        default=None, description="truck or body hunting: the kind of the ramp's first cycle "
+                                  "(just above the Hopf point), the only kind the critical "
+                                  "speed follows down (the carbody holds more than half of a "
+                                  "body-hunting cycle's kinetic energy)")
+    coexisting: CoexistingHunting | None = Field(
+        default=None, description="Continuation: hunting of the other kind met by a release "
+                                  "from the least-damped mode 0.1 m/s below the critical "
+                                  "speed and tracked down; null if that release decays, "
+                                  "climbs the flange or hunts with the same kind (one probe, "
+                                  "not a search: other disturbances can reach hunting it "
+                                  "misses)")

@@ -18,6 +18,7 @@ import numpy as np
 from solver.nonlinear import integrator, model
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
+from solver.nonlinear.hunting_kind import HuntingKind, carbody_energy_share, hunting_kind
 from solver.nonlinear.limit_cycle import Oscillation, measure_oscillation
 from solver.spec.freight import FreightWagonSpec
 
@@ -51,12 +52,25 @@ class SimulationResult:
     flange_events: list[FlangeEvent] = field(default_factory=list)
     limit_cycle: Oscillation | None = None
     """Oscillation of ``wheelset1.lateral`` over the final window"""
+    carbody_cycle: Oscillation | None = None
+    """Oscillation of ``carbody.lateral`` over the same window"""
     climbed: bool = False
     """True if a rail deflected beyond y_FCTOL or a tread unloaded (run stopped there)"""
     final_state: np.ndarray | None = None
     """The 42 states at the end of the run (to continue from)"""
     final_mode: np.ndarray | None = None
     """Contact mode of the 8 wheels at the end of the run (1 = tread + flange)"""
+    carbody_energy_share: float | None = None
+    """Carbody share of the kinetic energy over the final window (``hunting_kind``)"""
+
+    @property
+    def hunting_kind(self) -> HuntingKind | None:
+        """'truck' or 'body' hunting if the run ends on a persisting cycle without a flange
+        climb (``solver.nonlinear.hunting_kind``), else None."""
+        if (self.climbed or self.limit_cycle is None or not self.limit_cycle.persistent
+                or self.carbody_energy_share is None):
+            return None
+        return hunting_kind(self.carbody_energy_share)
 
     def summary(self) -> dict[str, Any]:
         """JSON-ready summary without the time histories."""
@@ -67,6 +81,8 @@ class SimulationResult:
             "flange_contacts": sum(e.kind == "onset" for e in self.flange_events),
             "flange_events": [e.__dict__ for e in self.flange_events],
             "climbed": self.climbed,
+            "carbody_energy_share": self.carbody_energy_share,
+            "hunting_kind": self.hunting_kind,
         }
 
 
@@ -113,7 +129,8 @@ def simulate(
     tread; e.g. a previous run's ``final_state`` and ``final_mode``). Samples at
     ``sample_rate`` (Hz). The limit cycle is measured on ``wheelset1.lateral`` over the final
     ``window`` s (default: a quarter of the run) with an amplitude floor of 1 % of the flange
-    clearance. Steps are capped at
+    clearance, and the carbody's share of the kinetic energy over the same window (truck or
+    body hunting, ``solver.nonlinear.hunting_kind``). Steps are capped at
     ``max_step`` (s; a flange contact lasts ≈10 ms) so that no contact is stepped over.
     """
     p = P.pack(spec, speed)
@@ -148,8 +165,13 @@ def simulate(
     if climbed and t_all[-1] < t_end:
         t_all, y_all = np.append(t_all, t_end), np.column_stack([y_all, x])
     states = dict(zip(S.state_labels(), y_all))
-    lateral = states["wheelset1.lateral"]
-    oscillation = measure_oscillation(
-        t_all, lateral, window if window else 0.25 * t_all[-1], 0.01 * clearance
-    ) if t_all[-1] > 0 else None
-    return SimulationResult(speed, t_all, states, events, oscillation, climbed, x, mode)
+    if t_all[-1] <= 0:
+        return SimulationResult(speed, t_all, states, events, climbed=climbed, final_state=x,
+                                final_mode=mode)
+    final = window if window else 0.25 * t_all[-1]
+    floor = 0.01 * clearance
+    oscillation, carbody = (measure_oscillation(t_all, states[name], final, floor)
+                            for name in ("wheelset1.lateral", "carbody.lateral"))
+    share = carbody_energy_share(spec, t_all, y_all[S.VELOCITY:S.RAIL], final)
+    return SimulationResult(speed, t_all, states, events, oscillation, carbody, climbed, x,
+                            mode, share)

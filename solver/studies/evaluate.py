@@ -28,6 +28,7 @@ from solver.spec import SpecError, SpecModel, VehicleSpec
 from solver.studies.options import SolveFor, StudyOptions
 
 if TYPE_CHECKING:
+    from solver.nonlinear.result import NonlinearCriticalSpeed
     from solver.spec.freight import FreightWagonSpec
 
 KINDS = ("stability", "curving", "tradeoff", "target")
@@ -122,12 +123,25 @@ def _nonlinear(specs: dict[int, SpecModel], rows: list[dict[str, Any]],
         result = nonlinear.critical_speed(cast("FreightWagonSpec", spec), **options.arguments())
         rows[k]["critical_speed"] = result.critical_speed
         rows[k]["linear_critical_speed"] = result.linear_critical_speed
+        rows[k].update(_hunting_speeds(result))
         if result.linear_critical_speed is None:
             rows[k]["error"] = (f"linearly stable up to {stability.SpeedGrid().maximum:.0f} "
                                 "m/s: no speed to start the ramp-down from")
         elif result.critical_speed is None:
             rows[k]["error"] = "no persisting limit cycle at the start speed"
         progress(1)
+
+
+def _hunting_speeds(result: NonlinearCriticalSpeed) -> dict[str, float | None]:
+    """``truck_hunting_speed`` and ``body_hunting_speed``: the lowest speed of each kind of
+    hunting found, the critical speed for its ``hunting_kind`` and the coexisting hunting's
+    for the other (None where none was met)."""
+    speeds: dict[str, float | None] = {"truck_hunting_speed": None, "body_hunting_speed": None}
+    if result.hunting_kind is not None:
+        speeds[f"{result.hunting_kind}_hunting_speed"] = result.critical_speed
+    if result.coexisting is not None:
+        speeds[f"{result.coexisting.kind}_hunting_speed"] = result.coexisting.lowest_speed
+    return speeds
 
 
 def _curving(specs: dict[int, SpecModel], rows: list[dict[str, Any]], curve: CurveCondition,

@@ -99,8 +99,11 @@ def test_preset_folds_below_the_hopf_point_into_stable_flange_cycles(preset_fold
     """Subcritical hunting: the branch leaves the Hopf point (44.13 m/s), grows unstable to
     the flange and folds at 40.37 m/s into stable flange-contact cycles. The hunting the
     ramp brings from above outlives that fold by 0.44 m/s over 32-s runs (39.93 m/s), so it
-    sets the critical speed (``method="tracking"``)."""
-    assert preset_fold.method == "tracking"
+    sets the critical speed (``method="tracking"``). That hunting is truck hunting; the
+    release 0.1 m/s below it climbs the flange, so no body hunting is met there (a
+    carbody-sway release of 40-60 mm reaches it, docs/validation.md)."""
+    assert preset_fold.method == "tracking" and preset_fold.hunting_kind == "truck"
+    assert preset_fold.coexisting is None
     assert 39.5 < preset_fold.fold_speed < preset_fold.linear_critical_speed - 3.0
     assert preset_fold.fold_speed - 0.5 < preset_fold.critical_speed < preset_fold.fold_speed
     diagram = preset_fold.bifurcation
@@ -177,7 +180,8 @@ def test_long_runs_from_above_stop_near_the_fold(wagon, preset_fold):
     symmetric orbit's fold, docs/validation.md), and where the critical speed's own
     tracking from the 8-s ramp's cycles stops (39.93; session 7, f22 corrected)."""
     run, _ = settle_on_limit_cycle(wagon, 46.0)
-    tracked = track_hunting(wagon, Attractor(run.final_state, run.final_mode, 46.0))
+    tracked = track_hunting(wagon, Attractor(run.final_state, run.final_mode, 46.0),
+                            "truck")
     assert tracked.method == "tracking"
     assert tracked.critical_speed == pytest.approx(preset_fold.fold_speed, abs=0.5)
     assert tracked.critical_speed == pytest.approx(preset_fold.critical_speed, abs=0.1)

@@ -122,17 +122,21 @@ def test_ramp_from_an_explicit_start_on_a_linearly_stable_wagon(wagon, monkeypat
     assert decaying and max(b.speed for b in decaying) < result.critical_speed
 
 
-def test_tracking_hops_to_an_attractor_released_below_where_the_hunting_stops(monkeypatch):
-    """``track_hunting``'s control flow with the simulations replaced (the real case, K_PX
-    3e7 N/m, takes minutes: the 2.0 Hz hunting stops at 40.70 m/s, a release 0.1 m/s below
-    hunts on a 1.6 Hz cycle that stops at 26.28): where a tracked hunting stops, a release
-    0.1 m/s lower that hunts is tracked in turn, the runs of both are kept, and a release
-    that does not hunt ends the search."""
+@pytest.mark.parametrize("lower_kind", ["truck", "body"])
+def test_tracking_hops_to_an_attractor_of_its_kind_released_below_where_it_stops(
+        monkeypatch, lower_kind):
+    """``track_hunting``'s control flow with the simulations replaced: where a tracked
+    hunting stops (40.70 m/s), a release 0.1 m/s lower that hunts with the same kind is
+    tracked in turn, the runs of both are kept, and a release that does not hunt ends the
+    search. A release that lands on the other kind ends it too: at K_PX 3e7 N/m the 2.0 Hz
+    truck hunting stops at 40.70 m/s and the release below it body-hunts on the 1.6 Hz
+    carbody-sway cycle (down to 26.28), which is not truck hunting."""
     module = importlib.import_module("solver.nonlinear.critical_speed")
     ends = {40.73: 40.70, 40.60: 26.28}
     released = []
 
-    def long_run_ramp(spec, start):
+    def long_run_ramp(spec, start, kind):
+        assert kind == "truck"
         end = ends[round(start.speed, 2)]
         branch = [BranchPoint(speed=v, amplitude=0.008 if v >= end else 1e-6, frequency=2.0,
                               persistent=v >= end, flange_contacts=1)
@@ -142,19 +146,23 @@ def test_tracking_hops_to_an_attractor_released_below_where_the_hunting_stops(mo
 
     def release(spec, speed):
         released.append(round(speed, 2))
-        hunting = speed > 30.0
+        kind = lower_kind if speed > 30.0 else None
         run = SimpleNamespace(speed=speed, final_state=np.zeros(1), final_mode=np.zeros(1),
-                              climbed=False, limit_cycle=SimpleNamespace(persistent=hunting))
+                              hunting_kind=kind)
         return run, 2.0
 
     monkeypatch.setattr(module, "_long_run_ramp", long_run_ramp)
     monkeypatch.setattr(module, "settle_on_limit_cycle", release)
     start = Attractor(np.zeros(1), np.zeros(1), 40.73)
-    result = module.track_hunting(None, start)
-    assert result.method == "tracking" and result.critical_speed == 26.28
-    assert released == [40.6, 26.18]
+    result = module.track_hunting(None, start, "truck")
+    assert result.method == "tracking"
     assert [point.speed for point in result.branch][:3] == [40.73, 40.70, 40.67]
-    assert len(result.branch) == 6
+    if lower_kind == "truck":
+        assert result.critical_speed == 26.28 and released == [40.6, 26.18]
+        assert len(result.branch) == 6
+    else:
+        assert result.critical_speed == 40.70 and released == [40.6]
+        assert len(result.branch) == 3
 
 
 def test_without_a_stable_stretch_the_lowest_persisting_cycle_is_tracked(monkeypatch):
@@ -164,7 +172,7 @@ def test_without_a_stable_stretch_the_lowest_persisting_cycle_is_tracked(monkeyp
     module = importlib.import_module("solver.nonlinear.critical_speed")
     tried = []
 
-    def track(spec, start):
+    def track(spec, start, kind):
         tried.append(start.speed)
         end = None if start.speed < 50.5 else start.speed
         return NonlinearCriticalSpeed(critical_speed=end, linear_critical_speed=76.0,
@@ -172,27 +180,30 @@ def test_without_a_stable_stretch_the_lowest_persisting_cycle_is_tracked(monkeyp
 
     monkeypatch.setattr(module, "track_hunting", track)
     seeds = [Attractor(np.zeros(1), np.zeros(1), v) for v in (50.21, 50.52, 52.71)]
-    result = module._track_from_seeds(None, seeds)
+    result = module._track_from_seeds(None, seeds, "truck")
     assert result.critical_speed == 50.52 and tried == [50.21, 50.52]
-    monkeypatch.setattr(module, "track_hunting", lambda spec, start: track(spec, seeds[0]))
-    assert module._track_from_seeds(None, seeds) is None
+    monkeypatch.setattr(module, "track_hunting",
+                        lambda spec, start, kind: track(spec, seeds[0], kind))
+    assert module._track_from_seeds(None, seeds, "truck") is None
 
 
 def test_a_stretch_whose_hunting_below_decays_on_tracking_releases_below_its_end(monkeypatch):
-    """``_from_ramp``'s control flow with the simulations replaced (the real case, C_PX 10
-    kN·s/m, K_PX 3e7 N/m, takes 12 minutes: the 2 Hz stretch ends at 40.96 m/s, the 32-s run
-    below it still hunts but the tracking's first long run decays, and a release 0.1 m/s
-    below the end hunts on the 1.6 Hz carbody-mode cycle). A decay over the tracking counts
-    as a decay below the stretch: the release below its end is made and its hunting tracked;
-    without it the stretch's end stands."""
+    """``_from_ramp``'s control flow with the simulations replaced (the case that showed it,
+    C_PX 10 kN·s/m, K_PX 3e7 N/m, takes 12 minutes: the 2 Hz stretch ends at 40.96 m/s and
+    the 32-s run below it still hunts but the tracking's first long run decays). A decay
+    over the tracking counts as a decay below the stretch: the release below its end is
+    made and, if it truck-hunts, tracked; without it the stretch's end stands. (There the
+    release lands on the 1.6 Hz carbody-sway cycle, body hunting, so the stretch's end is
+    the critical speed: ``coexisting_hunting`` reports the cycle.)"""
     module = importlib.import_module("solver.nonlinear.critical_speed")
     stretch = SimpleNamespace(critical_speed=40.96, hopf_speed=84.6, fold_speed=None)
     below = SimpleNamespace(speed=40.86, final_state=np.zeros(1), final_mode=np.zeros(1))
-    monkeypatch.setattr(module, "_fold_from_attractors", lambda spec, seeds: (stretch, below))
+    monkeypatch.setattr(module, "_fold_from_attractors",
+                        lambda spec, seeds, kind: (stretch, below))
     monkeypatch.setattr(module, "NonlinearCriticalSpeed", SimpleNamespace)
     tracked = []
 
-    def track(spec, start):
+    def track(spec, start, kind):
         tracked.append(round(start.speed, 2))
         end = None if len(tracked) == 1 else 26.3  # the run below's track decays
         return NonlinearCriticalSpeed(critical_speed=end, linear_critical_speed=84.6,
@@ -200,19 +211,19 @@ def test_a_stretch_whose_hunting_below_decays_on_tracking_releases_below_its_end
 
     released = []
 
-    def release(spec, speed):
+    def release(spec, speed, kind):
         released.append(round(speed, 2))
         return Attractor(np.zeros(1), np.zeros(1), speed)
 
     monkeypatch.setattr(module, "track_hunting", track)
     monkeypatch.setattr(module, "_release_below",
-                        lambda spec, speed: release(spec, speed - module.HOP))
+                        lambda spec, speed, kind: release(spec, speed - module.HOP, kind))
     ramp = SimpleNamespace(branch=[])
-    result = module._from_ramp(None, None, ramp, [])
+    result = module._from_ramp(None, None, ramp, [], "truck")
     assert released == [40.86] and tracked == [40.86, 40.86]
     assert result.critical_speed == 26.3 and result.method == "tracking"
-    monkeypatch.setattr(module, "_release_below", lambda spec, speed: None)
+    monkeypatch.setattr(module, "_release_below", lambda spec, speed, kind: None)
     tracked.clear()
-    result = module._from_ramp(None, None, ramp, [])
+    result = module._from_ramp(None, None, ramp, [], "truck")
     assert tracked == [40.86] and result.critical_speed == 40.96
     assert result.method == "continuation"

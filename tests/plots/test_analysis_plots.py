@@ -144,3 +144,25 @@ def test_tracking_result_shows_the_long_runs_below_the_orbits():
     labels = figure.axes[0].get_legend_handles_labels()[1]
     assert "hunting stops 40.70 m/s" in labels and "decayed (long runs)" in labels
     assert render(figure, "png").startswith(b"\x89PNG")
+
+
+def test_body_hunting_below_the_critical_speed_is_drawn_beside_it():
+    """The body hunting met below the truck hunting's end (hand-built like C_PX 10 kN·s/m,
+    K_PX 3e7 N/m: truck hunting ends at 40.96 m/s, the carbody-sway cycle at 26.39): its
+    long runs and where it stops are in the legend."""
+    from solver.nonlinear import NonlinearCriticalSpeed
+
+    body = {"kind": "body", "lowest_speed": 26.39, "found_at": 40.86, "frequency": 1.62,
+            "carbody_amplitude": 0.0536, "branch": [
+                {"speed": v, "amplitude": a, "frequency": 1.62, "persistent": p,
+                 "flange_contacts": 400, "kind": "body" if p else None}
+                for v, a, p in [(40.86, 0.0084, True), (26.39, 0.0081, True),
+                                (26.35, 0.0002, False)]]}
+    result = NonlinearCriticalSpeed(
+        critical_speed=40.96, linear_critical_speed=83.6, method="continuation",
+        fold_speed=None, bifurcation=_attractor_diagram(), hunting_kind="truck",
+        coexisting=body)
+    figure = analysis_plots(result, "si")["bifurcation"].draw()
+    labels = figure.axes[0].get_legend_handles_labels()[1]
+    assert "body hunting stops 26.39 m/s" in labels and "body hunting (long runs)" in labels
+    assert render(figure, "png").startswith(b"\x89PNG")

@@ -111,11 +111,16 @@ export function headline(analysis) {
         ["Stable up to", "speed", r.stable_up_to],
       ];
     }
-    case "stability.nonlinear":
+    case "stability.nonlinear": {
+      const other = r.coexisting;
       return [
         ["Nonlinear critical speed", "speed", r.critical_speed],
+        ...(r.hunting_kind ? [["Hunting", "text", `${r.hunting_kind} hunting`]] : []),
         ["Linear critical speed (Hopf)", "speed", r.linear_critical_speed],
+        ...(other ? [[`${other.kind} hunting below it, down to`, "speed", other.lowest_speed]]
+          : []),
       ];
+    }
     case "curving": {
       const front = truck(r, 0);
       return [
