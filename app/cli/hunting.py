@@ -221,7 +221,8 @@ def _print_run(result: SimulationResult, units: Units) -> None:
     assert cycle is not None  # simulate() always measures the final window
     length = "mm" if units is Units.si else "in"
     frequency = f"{cycle.frequency:.2f} Hz" if cycle.frequency else "-"
-    state = "limit cycle" if cycle.persistent else "decaying"
+    state = (f"limit cycle ({result.hunting_kind} hunting)" if result.hunting_kind
+             else "limit cycle" if cycle.persistent else "decaying")
     echo(f"{quantity(result.speed, 'm/s', units)}: {state}, leading-wheelset amplitude "
          f"{quantity(cycle.amplitude, 'm', units, '.3f', length)}, {frequency}, "
          f"{sum(e.kind == 'onset' for e in result.flange_events)} flange contacts"

@@ -119,3 +119,23 @@ def test_critical_speed_line_is_the_results_not_the_diagrams(monkeypatch):
     assert "39.95" in result.output and "decaying" in result.output  # the tracking runs
     diagram_line = next(line for line in rest if line.startswith("Hopf 44.140 m/s"))
     assert "the branch's critical speed 40.405 m/s" in diagram_line
+
+
+def test_critical_speed_names_its_kind_and_the_coexisting_hunting(monkeypatch):
+    """The kind of hunting the critical speed follows, and the body hunting met below it
+    (the shape of C_PX 10 kN·s/m, K_PX 3e7 N/m: truck hunting to 40.96 m/s, the carbody-sway
+    cycle from 40.86 down to 26.39)."""
+    body = {"kind": "body", "lowest_speed": 26.39, "found_at": 40.86, "frequency": 1.62,
+            "carbody_amplitude": 0.0536, "branch": []}
+    found = _tracked_below_the_fold().model_copy(
+        update={"hunting_kind": "truck",
+                "coexisting": solver.nonlinear.result.CoexistingHunting(**body)})
+    monkeypatch.setattr(solver.nonlinear, "critical_speed",
+                        lambda spec, method, **options: found)
+    result = CliRunner().invoke(cli, ["hunting", "indian-freight-empty", "--critical-speed"],
+                                env={"COLUMNS": "250"})
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert lines[1] == "truck hunting"
+    assert lines[2] == ("body hunting below it: met at 40.86 m/s (carbody 53.6 mm), "
+                        "stops at 26.39 m/s")
