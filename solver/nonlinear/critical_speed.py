@@ -273,10 +273,12 @@ def track_hunting(spec: FreightWagonSpec, start: Attractor,
 
     Where the tracked hunting stops, the wagon is released ``HOP`` m/s lower from its
     least-damped mode as at the ramp's start (``settle_on_limit_cycle``); if it hunts there
-    (another attractor: at K_PX 3e7 N/m a 1.6 Hz flange cycle of the carbody's lateral mode
-    below the 2.0 Hz one that stops at 40.70 m/s), that hunting is tracked in turn, at most
-    ``MAX_HOPS`` times. Returns ``method="tracking"``, the runs of every track as
-    ``branch``."""
+    with the same ``kind`` (another attractor), that hunting is tracked in turn, at most
+    ``MAX_HOPS`` times. A release onto the other kind ends the track: at K_PX 3e7 N/m the
+    release below the 2.0 Hz truck hunting that stops at 40.70 m/s lands on the 1.6 Hz
+    carbody-sway flange cycle (``coexisting_hunting``). Every run holds only on a cycle of
+    ``kind`` (``ramp_critical_speed``). Returns ``method="tracking"``, the runs of every
+    track as ``branch``."""
     tracked = _long_run_ramp(spec, start, kind)
     for _ in range(MAX_HOPS):
         if tracked.critical_speed is None:

@@ -322,6 +322,7 @@ def test_nonlinear_critical_speed_of_the_freight_wagon_runs_as_a_job(live_server
     # issue 16: the fold of the branch from the Hopf point, and below it the ramp's hunting
     # tracked down to where it stops (docs/validation.md)
     assert done["result"]["method"] == "tracking"
+    assert done["result"]["hunting_kind"] == "truck" and done["result"]["coexisting"] is None
     fold = done["result"]["bifurcation"]["fold_speed"]
     assert fold - 0.5 < done["result"]["critical_speed"] < fold
     listed = client.get(f"/analyses/{body['id']}/plots").json()
@@ -333,6 +334,12 @@ def test_nonlinear_critical_speed_of_the_freight_wagon_runs_as_a_job(live_server
                           in ("succeeded", "failed") and b, 300, "the nonlinear study")
     (row,) = finished["results"]
     assert row["critical_speed"] == pytest.approx(done["result"]["critical_speed"], rel=1e-6)
+    assert row["truck_hunting_speed"] == row["critical_speed"]
+    assert row["body_hunting_speed"] is None
+    header = client.get(f"/studies/{study['id']}/results.csv").text.splitlines()[0]
+    assert header == ("index,primary.lateral_damping [N·s/m],critical_speed [m/s],"
+                      "linear_critical_speed [m/s],truck_hunting_speed [m/s],"
+                      "body_hunting_speed [m/s],error")
 
 
 def test_nonlinear_method_needs_the_freight_wagon(live_server):
