@@ -2,7 +2,8 @@
 alone in ≤ 10 s (the critical-speed search of ``bifurcation_diagram``: from the Hopf point
 to the first fold into stable flange orbits), and the bifurcation diagram from the Hopf
 point through the fold to the upper stable branch in ≤ 60 s. Also timed, without a target:
-``critical_speed``, which adds the 8-s ramp and tracks its hunting below the fold. The
+``critical_speed``, which adds the 8-s ramp, tracks its hunting below the fold and releases
+the wagon once below the result to look for hunting of the other kind. The
 yardstick measured in the same run is 10 s of flange-contact hunting at 50 m/s (issue 6's
 ≤ 1 s case), so the figures can be compared across loads of the shared machine."""
 
@@ -44,9 +45,12 @@ def run() -> list[dict]:
          "target_s": 10.0, "ratio_to_yardstick": fold_s / yardstick,
          "fold_speed_mps": fold.fold_speed, "orbits": len(fold.points),
          "full_jacobians": fold.full_jacobians},
-        {"case": "nonlinear critical speed (fold, 8-s ramp, its hunting tracked below)",
+        {"case": "nonlinear critical speed (fold, 8-s ramp, its hunting tracked below, a "
+                 "release below it for the other kind)",
          "median_s": critical_s, "target_s": None, "ratio_to_yardstick": critical_s / yardstick,
-         "critical_speed_mps": critical.critical_speed, "method": critical.method},
+         "critical_speed_mps": critical.critical_speed, "method": critical.method,
+         "hunting_kind": critical.hunting_kind,
+         "coexisting": None if critical.coexisting is None else critical.coexisting.kind},
         {"case": f"bifurcation diagram {DIAGRAM_RANGE[0]:g}-{DIAGRAM_RANGE[1]:g} m/s, "
                  "Floquet multipliers at every orbit", "median_s": diagram_s,
          "target_s": 60.0, "ratio_to_yardstick": diagram_s / yardstick,

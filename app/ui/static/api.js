@@ -187,8 +187,15 @@ export const studyFields = (study) => study.fields || study.axes.map((a) => a.fi
 
 /** Output columns of a study's results table: [row field, label, quantity kind]. */
 export function studyOutputs(study) {
-  const stability = [["critical_speed", "critical speed", "speed"],
-                     ["frequency_at_critical", "frequency", "frequency"]];
+  const nonlinear = study.options && study.options.stability
+    && study.options.stability.method === "nonlinear";
+  const stability = nonlinear
+    ? [["critical_speed", "critical speed", "speed"],
+       ["linear_critical_speed", "Hopf point", "speed"],
+       ["truck_hunting_speed", "truck hunting down to", "speed"],
+       ["body_hunting_speed", "body hunting down to", "speed"]]
+    : [["critical_speed", "critical speed", "speed"],
+       ["frequency_at_critical", "frequency", "frequency"]];
   const curving = [["flanging_wheel_work", "flanging-wheel work", "work"],
                    ["total_work", "front truck work", "work"],
                    ["flanging_wheel_l_over_v", "flanging-wheel L/V", "ratio"],
