@@ -128,7 +128,8 @@ def _nonlinear(specs: dict[int, SpecModel], rows: list[dict[str, Any]],
             rows[k]["error"] = (f"linearly stable up to {stability.SpeedGrid().maximum:.0f} "
                                 "m/s: no speed to start the ramp-down from")
         elif result.critical_speed is None:
-            rows[k]["error"] = "no persisting limit cycle at the start speed"
+            rows[k]["error"] = ("no hunting cycle at the ramp's start speed (1.15 x the Hopf "
+                                "point): the release there decays or climbs the flange")
         progress(1)
 
 
