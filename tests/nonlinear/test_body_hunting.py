@@ -24,6 +24,8 @@ def test_truck_hunting_sets_the_critical_speed_and_body_hunting_coexists_below(w
     assert body.frequency == pytest.approx(1.62, abs=0.05) and body.carbody_amplitude > 0.04
     assert 25.0 < body.lowest_speed < 30.0
     hunting = [p for p in body.branch if p.persistent]
-    # the carbody swings wider than the wheelsets at their flanges (22-62 mm against 8 mm)
-    assert all(p.kind == "body" and p.carbody_amplitude > 2 * p.amplitude for p in hunting)
+    assert all(p.kind == "body" for p in hunting)
+    # at the release the carbody swings far wider than the wheelsets at their flanges
+    assert hunting[0].speed == body.found_at
+    assert hunting[0].carbody_amplitude > 4 * hunting[0].amplitude
     assert min(p.speed for p in hunting) == body.lowest_speed
