@@ -22,13 +22,14 @@ from solver.nonlinear.linear_model import (
 )
 from solver.nonlinear.linearization import linearize
 from solver.nonlinear.options import Options
-from solver.nonlinear.result import BranchPoint, NonlinearCriticalSpeed
+from solver.nonlinear.result import BranchPoint, CoexistingHunting, NonlinearCriticalSpeed
 from solver.nonlinear.simulation import FlangeEvent, SimulationResult, simulate
 from solver.nonlinear.states import state_labels
 
 __all__ = [
     "BifurcationDiagram",
     "BranchPoint",
+    "CoexistingHunting",
     "FirstOrderSystem",
     "FlangeEvent",
     "LinearStability",

@@ -129,7 +129,7 @@ def test_critical_speed_names_its_kind_and_the_coexisting_hunting(monkeypatch):
             "carbody_amplitude": 0.0536, "branch": []}
     found = _tracked_below_the_fold().model_copy(
         update={"hunting_kind": "truck",
-                "coexisting": solver.nonlinear.result.CoexistingHunting(**body)})
+                "coexisting": solver.nonlinear.CoexistingHunting(**body)})
     monkeypatch.setattr(solver.nonlinear, "critical_speed",
                         lambda spec, method, **options: found)
     result = CliRunner().invoke(cli, ["hunting", "indian-freight-empty", "--critical-speed"],
