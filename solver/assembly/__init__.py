@@ -1,0 +1,42 @@
+"""One vehicle model assembled from bodies and elements (issue 25).
+
+- ``bodies``: rigid bodies, their coordinates (own or constrained), inertias and
+  attachment points with small-rotation kinematics;
+- ``elements``: spring/damper pairs on deflections (point-to-point along x, y, z;
+  rotational; the MIT steering linkages with their geometric offsets; the carbody's
+  gravity roll term) and the per-wheelset linear wheel/rail contact;
+- ``model``: ``VehicleModel``, the generalised forces Q(q, q', V) and their exact
+  Jacobian as a ``LinearSystem`` for the linear analyses;
+- ``mit``, ``locomotive``, ``three_piece``: one assembly function per family
+  configuration (truck6, vehicle15; loco17/loco21; freight25).
+"""
+
+from solver.assembly.bodies import Body, Point, ground
+from solver.assembly.elements import (
+    Deflection,
+    SpringDamper,
+    WheelRailContact,
+    bushing,
+    displacement,
+    gravity_roll,
+    rotation,
+    rotational_spring_damper,
+    spring_damper,
+)
+from solver.assembly.model import VehicleModel
+
+__all__ = [
+    "Body",
+    "Deflection",
+    "Point",
+    "SpringDamper",
+    "VehicleModel",
+    "WheelRailContact",
+    "bushing",
+    "displacement",
+    "gravity_roll",
+    "ground",
+    "rotation",
+    "rotational_spring_damper",
+    "spring_damper",
+]

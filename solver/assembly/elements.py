@@ -1,0 +1,132 @@
+"""Force elements of an assembled vehicle: spring/damper pairs on deflections, and wheel/rail.
+
+Every suspension and linkage element is a spring k and a parallel damper c on a deflection
+δ, a linear combination of measurements of the bodies' poses: the displacement of an
+attachment point along x, y or z (``displacement``) or a body's rotation about one of
+them (``rotation``). With small-rotation kinematics (``solver.assembly.bodies``) a
+measurement is m = g·p with g = (n, r × n) for a point at r measured along the unit vector
+n, and g = (0, e) for a rotation about e; its force f acts on the body as the wrench f·g
+(force f·n at r and moment r × f·n), so the generalised force is Q = Pᵀ g f.
+
+The MIT steering linkages (App. D, Fig. 2.10) are springs in series with geometric
+offsets: the spring acts on δ - Δ with Δ the offset of the steering laws (2-12), (2-13)
+(D-5, D-14), while the damper acts on δ alone (D-2). Potential ½k(δ - Δ)² and dissipation
+½c δ'² give the element's force -k(δ - Δ) along δ - Δ and -c δ' along δ; its linear
+matrices are K += k·eeᵀ and C += c·dd ᵀ with e, d the rows of δ - Δ and δ over q.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from solver.assembly.bodies import Body, Point
+from solver.mechanics.assembly import WheelsetForceBlocks
+
+Axis = int
+"""0, 1, 2: x (longitudinal), y (lateral), z (vertical)."""
+X, Y, Z = 0, 1, 2
+
+
+@dataclass(frozen=True)
+class Measurement:
+    """One pose measurement of one body: g with m = g·p (see the module docstring)."""
+
+    body: str
+    gradient: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Deflection:
+    """A linear combination Σ cᵢ mᵢ of pose measurements (units of the measurements)."""
+
+    terms: tuple[tuple[float, Measurement], ...] = ()
+
+    def __add__(self, other: Deflection) -> Deflection:
+        return Deflection(self.terms + other.terms)
+
+    def __sub__(self, other: Deflection) -> Deflection:
+        return self + (-1.0) * other
+
+    def __neg__(self) -> Deflection:
+        return (-1.0) * self
+
+    def __rmul__(self, factor: float) -> Deflection:
+        return Deflection(tuple((factor * c, m) for c, m in self.terms))
+
+    def __truediv__(self, divisor: float) -> Deflection:
+        return (1.0 / divisor) * self
+
+
+def displacement(point: Point, axis: Axis) -> Deflection:
+    """Displacement of ``point`` along x, y or z: g = (n, r × n)."""
+    direction = np.eye(3)[axis]
+    gradient = np.concatenate([direction, np.cross(point.offset, direction)])
+    return Deflection(((1.0, Measurement(point.body, gradient)),))
+
+
+def rotation(body: Body, axis: Axis) -> Deflection:
+    """Rotation of ``body`` about x (roll), y (pitch) or z (yaw): g = (0, e)."""
+    gradient = np.concatenate([np.zeros(3), np.eye(3)[axis]])
+    return Deflection(((1.0, Measurement(body.name, gradient)),))
+
+
+NONE = Deflection()
+"""The empty combination (no steering offset)."""
+
+
+@dataclass(frozen=True)
+class SpringDamper:
+    """Spring ``stiffness`` on ``deflection`` - ``offset`` and damper ``damping`` on
+    ``deflection`` (N/m and N·s/m, or N·m/rad and N·m·s/rad for rotations)."""
+
+    name: str
+    deflection: Deflection
+    stiffness: float
+    damping: float = 0.0
+    offset: Deflection = field(default=NONE)
+
+    @property
+    def spring_deflection(self) -> Deflection:
+        return self.deflection - self.offset if self.offset.terms else self.deflection
+
+
+def spring_damper(name: str, a: Point, b: Point, axis: Axis, stiffness: float,
+                  damping: float = 0.0) -> SpringDamper:
+    """A spring/damper pair along x, y or z between point ``a`` and point ``b``:
+    δ = u_a - u_b along the axis."""
+    return SpringDamper(name, displacement(a, axis) - displacement(b, axis), stiffness,
+                        damping)
+
+
+def rotational_spring_damper(name: str, a: Body, b: Body, axis: Axis, stiffness: float,
+                             damping: float = 0.0) -> SpringDamper:
+    """A torsional spring/damper about x, y or z between bodies: δ = θ_a - θ_b."""
+    return SpringDamper(name, rotation(a, axis) - rotation(b, axis), stiffness, damping)
+
+
+def gravity_roll(name: str, body: Body, weight: float, height: float) -> SpringDamper:
+    """The weight W (N) of ``body`` acting ``height`` (m) above the centre it rolls about:
+    the overturning moment W·h·φ, a negative roll stiffness -W·h (MIT E-16)."""
+    return SpringDamper(name, rotation(body, X), -weight * height)
+
+
+@dataclass(frozen=True)
+class WheelRailContact:
+    """The linear wheel/rail forces of one wheelset over its (y, ψ): the App. C blocks of
+    ``solver.stability.wheelrail`` (creep ∝ 1/V, gyroscopic ∝ V, gravitational and creep
+    stiffness), Q = -(K w + (C_creep/V + V·C_gyro) w') with w = (y, ψ)."""
+
+    wheelset: str
+    blocks: WheelsetForceBlocks
+
+
+def bushing(name: str, a: Point, b: Point, stiffness: tuple[float, float, float],
+            damping: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> list[SpringDamper]:
+    """Spring/damper pairs along x, y and z between two points (an axlebox, an air spring):
+    ``stiffness`` and ``damping`` per axis, N/m and N·s/m; an axis with neither is left out
+    (a free direction)."""
+    return [spring_damper(f"{name}.{'xyz'[axis]}", a, b, axis, k, c)
+            for axis, (k, c) in enumerate(zip(stiffness, damping)) if k or c]

@@ -1,0 +1,109 @@
+"""A vehicle assembled from bodies, force elements and wheel/rail contacts.
+
+``VehicleModel.forces(q, q', V)`` is the generalised force of every element on the
+coordinates (M q'' = Q); ``VehicleModel.linear_system()`` is its exact Jacobian about
+centred running, K = -∂Q/∂q and C(V) = -∂Q/∂q' with C split as the linear analyses need
+(suspension, creep ∝ 1/V, gyroscopic ∝ V, ``solver.mechanics.system``), and the mass
+matrix M = Σ_bodies Σ_components I·P_cᵀP_c of the kinetic energy ½ Σ I (P_c q')². The
+existing eigenvalue scan, critical-speed search and mode tracking run on the result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from numpy.typing import NDArray
+
+from solver.assembly.bodies import POSE, Body
+from solver.assembly.elements import Deflection, SpringDamper, WheelRailContact
+from solver.mechanics.system import LinearSystem
+
+Array = NDArray[np.float64]
+CONTACT_POSE = [POSE.index("lateral"), POSE.index("yaw")]
+"""Rows of a wheelset's pose the wheel/rail blocks act on: (y, ψ)."""
+
+
+@dataclass(frozen=True)
+class VehicleModel:
+    """Bodies (their own coordinates, in order, are the system's), elements and contacts."""
+
+    bodies: tuple[Body, ...]
+    elements: tuple[SpringDamper, ...]
+    contacts: tuple[WheelRailContact, ...]
+
+    @cached_property
+    def dofs(self) -> tuple[str, ...]:
+        return tuple(name for body in self.bodies for name in body.dof_names())
+
+    @cached_property
+    def motions(self) -> dict[str, Array]:
+        """Motion matrix P (6×n) of every body by name."""
+        return {body.name: body.motion(self.dofs) for body in self.bodies}
+
+    def row(self, deflection: Deflection) -> Array:
+        """∂δ/∂q: Σ c·g·P over the deflection's measurements."""
+        result = np.zeros(len(self.dofs))
+        for coefficient, measurement in deflection.terms:
+            result += coefficient * (measurement.gradient @ self.motions[measurement.body])
+        return result
+
+    def linear_system(self) -> LinearSystem:
+        """M, C(V), K over :attr:`dofs` (see the module docstring)."""
+        n = len(self.dofs)
+        mass, stiffness, damping = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+        for body in self.bodies:
+            motion = self.motions[body.name]
+            for component, inertia in body.inertia.items():
+                p = motion[POSE.index(component)]
+                mass += inertia * np.outer(p, p)
+        for element in self.elements:
+            e = self.row(element.spring_deflection)
+            stiffness += element.stiffness * np.outer(e, e)
+            if element.damping:
+                d = self.row(element.deflection)
+                damping += element.damping * np.outer(d, d)
+        creep, gyro = np.zeros((n, n)), np.zeros((n, n))
+        for contact in self.contacts:
+            p = self.motions[contact.wheelset][CONTACT_POSE]
+            creep += p.T @ contact.blocks.damping_creep @ p
+            gyro += p.T @ contact.blocks.damping_gyro @ p
+            stiffness += p.T @ contact.blocks.stiffness @ p
+        return LinearSystem(self.dofs, mass, damping, creep, gyro, stiffness)
+
+    def forces(self, q: Array, rates: Array, speed: float) -> Array:
+        """Generalised force Q(q, q', V) of all elements and contacts (M q'' = Q), computed
+        body by body: poses p = P q, element forces from the measured deflections, wrenches
+        on the bodies, Q = Σ Pᵀ·wrench."""
+        poses = {name: motion @ q for name, motion in self.motions.items()}
+        velocities = {name: motion @ rates for name, motion in self.motions.items()}
+        wrenches = {name: np.zeros(len(POSE)) for name in self.motions}
+        for element in self.elements:
+            spring = element.spring_deflection
+            _apply(wrenches, spring, -element.stiffness * _measure(spring, poses))
+            if element.damping:
+                _apply(wrenches, element.deflection,
+                       -element.damping * _measure(element.deflection, velocities))
+        for contact in self.contacts:
+            w = poses[contact.wheelset][CONTACT_POSE]
+            w_rate = velocities[contact.wheelset][CONTACT_POSE]
+            b = contact.blocks
+            force = -(b.stiffness @ w + (b.damping_creep / speed + speed * b.damping_gyro)
+                      @ w_rate)
+            wrenches[contact.wheelset][CONTACT_POSE] += force
+        result = np.zeros(len(self.dofs))
+        for name, wrench in wrenches.items():
+            result += self.motions[name].T @ wrench
+        return result
+
+
+def _measure(deflection: Deflection, poses: dict[str, Array]) -> float:
+    """δ = Σ c·g·p of one deflection at the given poses (or rates)."""
+    return float(sum(c * (m.gradient @ poses[m.body]) for c, m in deflection.terms))
+
+
+def _apply(wrenches: dict[str, Array], deflection: Deflection, force: float) -> None:
+    """Add the wrench c·g·f of a force f along ``deflection`` to each body it measures."""
+    for coefficient, measurement in deflection.terms:
+        wrenches[measurement.body] += coefficient * force * measurement.gradient
