@@ -37,12 +37,15 @@ class Body:
     whose inertia the MIT models neglect). ``constraints`` maps a pose component to
     {degree of freedom name: coefficient}. ``height`` is the c.g. height above the rail
     plane, m: attachment points are given by their height above the rail (:meth:`point`).
+    ``location`` is the c.g.'s (x, y) in the vehicle, m: where the body sits (a rigid
+    motion of the whole vehicle moves it by ``VehicleModel.rigid_motion``).
     """
 
     name: str
     dofs: tuple[Coordinate, ...] = ()
     inertia: Mapping[Coordinate, float] = field(default_factory=dict)
     height: float = 0.0
+    location: tuple[float, float] = (0.0, 0.0)
     constraints: Mapping[Coordinate, Mapping[str, float]] = field(default_factory=dict)
 
     def dof(self, coordinate: Coordinate) -> str:

@@ -20,20 +20,19 @@ truck under x = +l_s (sign s = +1), the rear one under x = -l_s (s = -1).
 
 from __future__ import annotations
 
-from solver.assembly.bodies import Body, ground
+from solver.assembly.bodies import Body, Coordinate, ground
 from solver.assembly.elements import (
-    Y,
-    Z,
     Deflection,
     SpringDamper,
     WheelRailContact,
-    bushing,
+    Y,
+    Z,
     displacement,
     gravity_roll,
     rotation,
-    rotational_spring_damper,
 )
 from solver.assembly.model import VehicleModel
+from solver.assembly.suspension import axlebox_pair, secondary_suspension
 from solver.mechanics.assembly import WheelsetForceBlocks
 from solver.spec import VehicleSpec
 from solver.spec.vehicle import GRAVITY
@@ -43,9 +42,6 @@ from solver.stability.wheelrail import (
     linear_geometry,
     wheelset_force_blocks,
 )
-
-SIDES = (1, -1)
-"""Left (+y) and right side."""
 
 
 def truck6(spec: VehicleSpec, truck: str = "front",
@@ -92,16 +88,21 @@ def _generic_truck(spec: VehicleSpec, prefix: str, sign: int, carbody: Body, rol
                    ) -> tuple[list[Body], list[SpringDamper]]:
     """Wheelsets, frame and the elements of one truck (primary, secondary, linkages)."""
     ws, tr = spec.wheelset, spec.truck
+    x, b = sign * spec.carbody.truck_center_half_distance, tr.half_wheelbase
     wheelsets = [Body(f"{prefix}wheelset{i}", ("lateral", "yaw"),
-                      {"lateral": ws.mass, "yaw": ws.yaw_inertia}, height=ws.rolling_radius)
-                 for i in (1, 2)]
+                      {"lateral": ws.mass, "yaw": ws.yaw_inertia}, height=ws.rolling_radius,
+                      location=(x + offset, 0.0))
+                 for i, offset in ((1, b), (2, -b))]
     roll_per_lateral = (linear_geometry(spec).roll_coefficient
                         / (2 * ws.contact_half_distance))
-    roll = {"roll": {w.dof("lateral"): roll_per_lateral for w in wheelsets}} if rolls else {}
+    roll: dict[Coordinate, dict[str, float]] = (
+        {"roll": {w.dof("lateral"): roll_per_lateral for w in wheelsets}} if rolls else {})
     frame = Body(f"{prefix}truck", ("lateral", "yaw"),
                  {"lateral": tr.mass, "yaw": tr.yaw_inertia}, height=tr.cg_height,
-                 constraints=roll)
-    elements = (_primary(spec, wheelsets, frame) + _secondary(spec, frame, carbody, sign)
+                 location=(x, 0.0), constraints=roll)
+    secondary = secondary_suspension(frame, carbody, x, frame.height + tr.secondary_height,
+                                     spec.secondary)
+    elements = (_primary(spec, wheelsets, frame) + secondary
                 + _linkages(spec, wheelsets, frame, carbody, sign))
     return [*wheelsets, frame], elements
 
@@ -111,36 +112,10 @@ def _primary(spec: VehicleSpec, wheelsets: list[Body], frame: Body) -> list[Spri
     (C-18..C-21, E-2)."""
     p, b = spec.primary, spec.truck.half_wheelbase
     height = frame.height - spec.truck.primary_height
-    elements: list[SpringDamper] = []
-    for wheelset, x in zip(wheelsets, (b, -b)):
-        for side in SIDES:
-            elements += bushing(
-                f"{wheelset.name}.axlebox{'LR'[side < 0]}",
-                wheelset.point(0.0, side * p.half_spacing, height),
-                frame.point(x, side * p.half_spacing, height),
-                (p.longitudinal_stiffness, p.lateral_stiffness, 0.0),
-                (p.longitudinal_damping, p.lateral_damping, 0.0))
-    return elements
-
-
-def _secondary(spec: VehicleSpec, frame: Body, carbody: Body, sign: int
-               ) -> list[SpringDamper]:
-    """Per side: lateral k_sy and vertical k_sz at ±d_s, h_ts above the truck c.g. and h_cs
-    below the carbody c.g.; per truck: yaw k_sψ (E-6, E-16)."""
-    s = spec.secondary
-    height = frame.height + spec.truck.secondary_height
-    x = sign * spec.carbody.truck_center_half_distance
-    elements: list[SpringDamper] = []
-    for side in SIDES:
-        elements += bushing(
-            f"{frame.name}.secondary{'LR'[side < 0]}",
-            frame.point(0.0, side * s.half_spacing, height),
-            carbody.point(x, side * s.half_spacing, height),
-            (0.0, s.lateral_stiffness, s.vertical_stiffness),
-            (0.0, s.lateral_damping, s.vertical_damping))
-    elements.append(rotational_spring_damper(f"{frame.name}.secondary_yaw", frame, carbody,
-                                             Z, s.yaw_stiffness, s.yaw_damping))
-    return elements
+    return [element for wheelset, x in zip(wheelsets, (b, -b)) for element in axlebox_pair(
+        wheelset, frame, x, height, p.half_spacing,
+        (p.longitudinal_stiffness, p.lateral_stiffness, 0.0),
+        (p.longitudinal_damping, p.lateral_damping, 0.0))]
 
 
 def steering_offsets(spec: VehicleSpec, wheelsets: list[Body], frame: Body, carbody: Body,

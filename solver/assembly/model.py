@@ -72,6 +72,19 @@ class VehicleModel:
             stiffness += p.T @ contact.blocks.stiffness @ p
         return LinearSystem(self.dofs, mass, damping, creep, gyro, stiffness)
 
+    def rigid_motion(self, lateral: float, yaw: float) -> Array:
+        """Coordinates of the whole vehicle moved rigidly by ``lateral`` (m) and yawed by
+        ``yaw`` (rad) about x = y = 0: each body's lateral y + x_b·ψ, longitudinal -y_b·ψ,
+        yaw ψ (its own coordinates; constrained ones follow their constraints)."""
+        q = np.zeros(len(self.dofs))
+        for body in self.bodies:
+            x, y = body.location
+            for coordinate, value in (("lateral", lateral + x * yaw), ("yaw", yaw),
+                                      ("longitudinal", -y * yaw)):
+                if coordinate in body.dofs:
+                    q[self.dofs.index(body.dof(coordinate))] = value
+        return q
+
     def forces(self, q: Array, rates: Array, speed: float) -> Array:
         """Generalised force Q(q, q', V) of all elements and contacts (M q'' = Q), computed
         body by body: poses p = P q, element forces from the measured deflections, wrenches

@@ -1,0 +1,116 @@
+"""The freight car on three-piece trucks assembled from bodies and elements (Garg &
+Dukkipati Sec. 7.3; the hand-derived ``freight25``).
+
+Bodies per truck: two wheelsets (lateral, yaw), two side frames at ±d (lateral,
+longitudinal; each yaws with the chord of the truck's wheelsets, χ = (y_lead - y_trail)/(2b),
+a constraint: the reading recorded in docs/validation.md, "Ch. 7 families") and the bolster
+(lateral, yaw, roll); and the carbody (lateral, yaw, roll). Elements per truck:
+- adapter per axlebox: a bushing (k_px, k_py) between the wheelset at ±d and the side frame
+  above the axle, and the adapter yaw k_pψ between wheelset and side frame;
+- spring nest per side: a bushing (k_sx, k_sy, k_sz) between the bolster end and the side
+  frame centre (snubber friction as equivalent viscous damping, ``solver.mechanics.friction``);
+- warp k_w: bolster yaw relative to the side frames;
+- centre plate: lateral pin to the carbody h_c below its c.g., yaw (centre-plate friction as
+  equivalent damping); side bearers at ±d_sb between bolster and carbody, vertical;
+and the carbody's weight above the centre plate as -W_c·h_c on its roll (MIT E-16).
+Heights: the spec gives only h_c, so the trucks' elements are at one height and the carbody
+c.g. h_c above it. Wheel/rail: the App. C blocks of ``solver.stability.wheelrail``.
+"""
+
+from __future__ import annotations
+
+from solver.assembly.bodies import Body
+from solver.assembly.elements import (
+    SpringDamper,
+    WheelRailContact,
+    Y,
+    Z,
+    bushing,
+    gravity_roll,
+    rotational_spring_damper,
+    spring_damper,
+)
+from solver.assembly.model import VehicleModel
+from solver.assembly.suspension import SIDES, side
+from solver.spec.three_piece import ThreePieceFreightCarSpec
+from solver.spec.vehicle import GRAVITY
+from solver.stability.wheelrail import DEFAULT_ASSUMPTIONS, Assumptions, wheelset_force_blocks
+
+
+def freight_car(spec: ThreePieceFreightCarSpec,
+                assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> VehicleModel:
+    """The 25-DOF freight car as an assembly."""
+    body = spec.carbody
+    carbody = Body("carbody", ("lateral", "yaw", "roll"),
+                   {"lateral": body.mass, "yaw": body.yaw_inertia, "roll": body.roll_inertia},
+                   height=body.cg_height_above_secondary)
+    bodies: list[Body] = []
+    elements: list[SpringDamper] = []
+    for truck, sign in ((1, 1), (2, -1)):
+        truck_bodies, truck_elements = _truck(spec, truck, sign, carbody)
+        bodies += truck_bodies
+        elements += truck_elements
+    elements.append(gravity_roll("carbody.gravity", carbody, body.mass * GRAVITY,
+                                 body.cg_height_above_secondary))
+    blocks = wheelset_force_blocks(spec, assumptions)
+    return VehicleModel((*bodies, carbody), tuple(elements), tuple(
+        WheelRailContact(b.name, blocks) for b in bodies if b.name.startswith("wheelset")))
+
+
+def _truck(spec: ThreePieceFreightCarSpec, truck: int, sign: int, carbody: Body
+           ) -> tuple[list[Body], list[SpringDamper]]:
+    """Wheelsets, side frames, bolster and the elements of one truck."""
+    b, d = spec.truck.half_wheelbase, spec.side_frame.half_spacing
+    p, s = spec.primary, spec.secondary
+    centre = sign * spec.carbody.truck_center_half_distance
+    wheelsets = [Body(f"wheelset{i}", ("lateral", "yaw"),
+                      {"lateral": spec.wheelset.mass, "yaw": spec.wheelset.yaw_inertia},
+                      location=(centre + x, 0.0))
+                 for i, x in ((2 * truck - 1, b), (2 * truck, -b))]
+    chord = {wheelsets[0].dof("lateral"): 1 / (2 * b), wheelsets[1].dof("lateral"): -1 / (2 * b)}
+    frames = [Body(f"side_frame{2 * (truck - 1) + k + 1}", ("lateral", "longitudinal"),
+                   {"lateral": spec.side_frame.mass, "longitudinal": spec.side_frame.mass,
+                    "yaw": spec.side_frame.yaw_inertia},
+                   location=(centre, sigma * d), constraints={"yaw": chord})
+              for k, sigma in enumerate(SIDES)]
+    bolster = Body(f"bolster{truck}", ("lateral", "yaw", "roll"),
+                   {"lateral": spec.bolster.mass, "yaw": spec.bolster.yaw_inertia,
+                    "roll": spec.bolster.roll_inertia}, location=(centre, 0.0))
+    elements: list[SpringDamper] = []
+    for frame, sigma in zip(frames, SIDES):
+        for wheelset, x in zip(wheelsets, (b, -b)):
+            elements += bushing(f"{wheelset.name}.adapter{side(sigma)}",
+                                wheelset.point(0.0, sigma * d), frame.point(x),
+                                (p.longitudinal_stiffness, p.lateral_stiffness, 0.0),
+                                (p.longitudinal_damping, p.lateral_damping, 0.0))
+            elements.append(rotational_spring_damper(
+                f"{wheelset.name}.adapter{side(sigma)}.yaw", wheelset, frame, Z,
+                p.yaw_stiffness, p.yaw_damping))
+        elements += bushing(f"{bolster.name}.nest{side(sigma)}", bolster.point(0.0, sigma * d),
+                            frame.point(),
+                            (s.longitudinal_stiffness, s.lateral_stiffness, s.vertical_stiffness),
+                            (s.longitudinal_damping, s.nest_lateral_damping,
+                             s.nest_vertical_damping))
+    elements.append(rotational_spring_damper(f"{bolster.name}.warp", bolster, frames[0], Z,
+                                             s.warp_stiffness, s.warp_damping))
+    return [*wheelsets, *frames, bolster], elements + _center_plate(spec, bolster, carbody)
+
+
+def _center_plate(spec: ThreePieceFreightCarSpec, bolster: Body, carbody: Body
+                  ) -> list[SpringDamper]:
+    """Centre-plate lateral pin and yaw, side bearers of one truck (under the carbody at
+    the bolster's x)."""
+    s, x = spec.secondary, bolster.location[0]
+    elements = [
+        spring_damper(f"{bolster.name}.center_plate", bolster.point(), carbody.point(x, 0, 0),
+                      Y, s.center_plate_lateral_stiffness),
+        rotational_spring_damper(f"{bolster.name}.center_plate_yaw", bolster, carbody, Z,
+                                 s.yaw_stiffness, s.center_plate_yaw_damping),
+    ]
+    for sigma in SIDES:
+        elements.append(spring_damper(
+            f"{bolster.name}.side_bearer{side(sigma)}",
+            bolster.point(0.0, sigma * s.side_bearer_half_spacing),
+            carbody.point(x, sigma * s.side_bearer_half_spacing, 0.0), Z,
+            s.side_bearer_vertical_stiffness, s.side_bearer_vertical_damping))
+    return elements
