@@ -54,27 +54,33 @@ class Deflection:
         return (-1.0) * self
 
     def __rmul__(self, factor: float) -> Deflection:
+        if factor == 0:
+            return NONE
         return Deflection(tuple((factor * c, m) for c, m in self.terms))
 
     def __truediv__(self, divisor: float) -> Deflection:
         return (1.0 / divisor) * self
 
 
+NONE = Deflection()
+"""The empty combination (no steering offset)."""
+
+
 def displacement(point: Point, axis: Axis) -> Deflection:
     """Displacement of ``point`` along x, y or z: g = (n, r × n)."""
-    direction = np.eye(3)[axis]
-    gradient = np.concatenate([direction, np.cross(point.offset, direction)])
+    rx, ry, rz = point.offset
+    moment = ((0.0, rz, -ry), (-rz, 0.0, rx), (ry, -rx, 0.0))[axis]
+    gradient = np.zeros(6)
+    gradient[axis] = 1.0
+    gradient[3:] = moment
     return Deflection(((1.0, Measurement(point.body, gradient)),))
 
 
 def rotation(body: Body, axis: Axis) -> Deflection:
     """Rotation of ``body`` about x (roll), y (pitch) or z (yaw): g = (0, e)."""
-    gradient = np.concatenate([np.zeros(3), np.eye(3)[axis]])
+    gradient = np.zeros(6)
+    gradient[3 + axis] = 1.0
     return Deflection(((1.0, Measurement(body.name, gradient)),))
-
-
-NONE = Deflection()
-"""The empty combination (no steering offset)."""
 
 
 @dataclass(frozen=True)

@@ -29,7 +29,8 @@ BODY_COORDINATES: tuple[Coordinate, ...] = ("lateral", "roll", "yaw")
 
 def locomotive(spec: LocomotiveSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS
                ) -> VehicleModel:
-    """M, C(V), K of the locomotive as an assembly (17 or 21 DOF)."""
+    """The locomotive as an assembly (17 or 21 DOF), coordinates in the order of the
+    hand-derived model: wheelset lateral, wheelset yaw, then trucks and carbody."""
     ws, tr, body, p = spec.wheelset, spec.truck, spec.carbody, spec.primary
     primary_height = ws.rolling_radius
     truck_height = primary_height + tr.primary_height
@@ -63,5 +64,7 @@ def locomotive(spec: LocomotiveSpec, assumptions: Assumptions = DEFAULT_ASSUMPTI
     elements.append(gravity_roll("carbody.gravity", carbody, body.mass * GRAVITY,
                                  body.cg_height_above_secondary))
     blocks = wheelset_force_blocks(spec, assumptions)
+    order = ([w.dof("lateral") for w in wheelsets] + [w.dof("yaw") for w in wheelsets]
+             + [b.dof(c) for b in (*trucks, carbody) for c in BODY_COORDINATES])
     return VehicleModel((*wheelsets, *trucks, carbody), tuple(elements),
-                        tuple(WheelRailContact(w.name, blocks) for w in wheelsets))
+                        tuple(WheelRailContact(w.name, blocks) for w in wheelsets), tuple(order))

@@ -27,43 +27,64 @@ CONTACT_POSE = [POSE.index("lateral"), POSE.index("yaw")]
 
 @dataclass(frozen=True)
 class VehicleModel:
-    """Bodies (their own coordinates, in order, are the system's), elements and contacts."""
+    """Bodies, elements and contacts. The system's coordinates are the bodies' own ones,
+    body by body, or ``order`` when given (the same names in a source's order, e.g. Garg &
+    Dukkipati's 7.12-7.17 for the freight car)."""
 
     bodies: tuple[Body, ...]
     elements: tuple[SpringDamper, ...]
     contacts: tuple[WheelRailContact, ...]
+    order: tuple[str, ...] = ()
 
     @cached_property
     def dofs(self) -> tuple[str, ...]:
-        return tuple(name for body in self.bodies for name in body.dof_names())
+        natural = tuple(name for body in self.bodies for name in body.dof_names())
+        if not self.order:
+            return natural
+        if sorted(self.order) != sorted(natural):
+            raise ValueError(f"order must name each coordinate once: {sorted(natural)}")
+        return self.order
 
     @cached_property
     def motions(self) -> dict[str, Array]:
         """Motion matrix P (6×n) of every body by name."""
         return {body.name: body.motion(self.dofs) for body in self.bodies}
 
-    def row(self, deflection: Deflection) -> Array:
-        """∂δ/∂q: Σ c·g·P over the deflection's measurements."""
-        result = np.zeros(len(self.dofs))
-        for coefficient, measurement in deflection.terms:
-            result += coefficient * (measurement.gradient @ self.motions[measurement.body])
+    @cached_property
+    def _stacked_motion(self) -> Array:
+        """The bodies' motion matrices one under the other, (6·bodies)×n."""
+        return np.vstack([self.motions[body.name] for body in self.bodies])
+
+    @cached_property
+    def _slots(self) -> dict[str, slice]:
+        """Where each body's pose sits in the stacked pose vector."""
+        size = len(POSE)
+        return {body.name: slice(size * i, size * (i + 1)) for i, body in enumerate(self.bodies)}
+
+    def rows(self, deflections: list[Deflection]) -> Array:
+        """∂δ/∂q of each deflection, one row each: Σ c·g·P over its measurements."""
+        gradients = np.zeros((len(deflections), self._stacked_motion.shape[0]))
+        for i, deflection in enumerate(deflections):
+            for coefficient, measurement in deflection.terms:
+                gradients[i, self._slots[measurement.body]] += coefficient * measurement.gradient
+        result: Array = gradients @ self._stacked_motion
         return result
 
     def linear_system(self) -> LinearSystem:
         """M, C(V), K over :attr:`dofs` (see the module docstring)."""
         n = len(self.dofs)
-        mass, stiffness, damping = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+        mass = np.zeros((n, n))
         for body in self.bodies:
             motion = self.motions[body.name]
             for component, inertia in body.inertia.items():
                 p = motion[POSE.index(component)]
                 mass += inertia * np.outer(p, p)
-        for element in self.elements:
-            e = self.row(element.spring_deflection)
-            stiffness += element.stiffness * np.outer(e, e)
-            if element.damping:
-                d = self.row(element.deflection)
-                damping += element.damping * np.outer(d, d)
+        springs = [e for e in self.elements if e.stiffness]
+        dampers = [e for e in self.elements if e.damping]
+        e_rows = self.rows([e.spring_deflection for e in springs])
+        d_rows = self.rows([e.deflection for e in dampers])
+        stiffness = e_rows.T @ (np.array([e.stiffness for e in springs])[:, None] * e_rows)
+        damping = d_rows.T @ (np.array([e.damping for e in dampers])[:, None] * d_rows)
         creep, gyro = np.zeros((n, n)), np.zeros((n, n))
         for contact in self.contacts:
             p = self.motions[contact.wheelset][CONTACT_POSE]

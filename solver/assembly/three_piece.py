@@ -36,10 +36,21 @@ from solver.spec.three_piece import ThreePieceFreightCarSpec
 from solver.spec.vehicle import GRAVITY
 from solver.stability.wheelrail import DEFAULT_ASSUMPTIONS, Assumptions, wheelset_force_blocks
 
+BOOK_ORDER = (
+    *(f"wheelset{i}.lateral" for i in range(1, 5)),
+    *(f"side_frame{j}.lateral" for j in range(1, 5)),
+    "bolster1.lateral", "bolster2.lateral", "carbody.lateral",
+    *(f"side_frame{j}.longitudinal" for j in range(1, 5)),
+    *(f"wheelset{i}.yaw" for i in range(1, 5)),
+    "bolster1.yaw", "bolster2.yaw", "bolster1.roll", "bolster2.roll", "carbody.yaw",
+    "carbody.roll",
+)
+"""The 25 coordinates in the book's order (7.12-7.17, as far as legible)."""
+
 
 def freight_car(spec: ThreePieceFreightCarSpec,
                 assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> VehicleModel:
-    """The 25-DOF freight car as an assembly."""
+    """The 25-DOF freight car as an assembly, coordinates in :data:`BOOK_ORDER`."""
     body = spec.carbody
     carbody = Body("carbody", ("lateral", "yaw", "roll"),
                    {"lateral": body.mass, "yaw": body.yaw_inertia, "roll": body.roll_inertia},
@@ -54,7 +65,8 @@ def freight_car(spec: ThreePieceFreightCarSpec,
                                  body.cg_height_above_secondary))
     blocks = wheelset_force_blocks(spec, assumptions)
     return VehicleModel((*bodies, carbody), tuple(elements), tuple(
-        WheelRailContact(b.name, blocks) for b in bodies if b.name.startswith("wheelset")))
+        WheelRailContact(b.name, blocks) for b in bodies if b.name.startswith("wheelset")),
+        BOOK_ORDER)
 
 
 def _truck(spec: ThreePieceFreightCarSpec, truck: int, sign: int, carbody: Body

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from solver import presets
-from solver.stability.critical_speed import first_crossings, scan
+from solver.stability.critical_speed import SpeedGrid, first_crossings, scan
+from solver.stability.tracking import track
 from tests.assembly.configurations import (
     BY_NAME,
     CONFIGURATIONS,
@@ -64,3 +65,30 @@ def test_critical_speed_of_random_specs(configuration):
     finite = np.isfinite(hand)
     assert finite.sum() >= len(specs) // 2, "most random specs should hunt within range"
     np.testing.assert_allclose(assembled[finite], hand[finite], rtol=SPEED_TOLERANCE)
+
+
+@pytest.mark.parametrize(("configuration", "preset"), [
+    ("truck6-front", "mit-fsr1-new"), ("vehicle15", "mit-conventional-new"),
+    ("loco17", "locomotive-4axle"), ("loco21", "locomotive-6axle"),
+    ("freight25", "freight-three-piece")])
+def test_mode_tracking_runs_unchanged_and_names_the_same_branches(configuration, preset):
+    """The tracking of ``stability.analyze`` on the assembled system: the same named
+    branches go unstable at the same speeds. (Which of two modes shared by identical front
+    and rear trucks gets which name, and even how many branches a pair of equal
+    frequencies splits into, is decided by rounding: freight25 gives 16 or 17 branches for
+    matrices equal to 1e-16. So the stable branches are not compared; the matrices are,
+    in test_matrices_equal_*.)"""
+    spec, c = presets.load(preset), BY_NAME[configuration]
+    family = configuration.split("-")[0]
+
+    def branches(system):
+        speeds = SpeedGrid().speeds()
+        values, vectors = np.linalg.eig(system.state_matrices(speeds))
+        return track(system, speeds, values, vectors, family)
+
+    hand, assembled = branches(c.hand_derived(spec)), branches(c.assembled(spec).linear_system())
+    unstable = [{b.name: b.critical_speed for b in found if b.critical_speed is not None}
+                for found in (hand, assembled)]
+    assert unstable[0].keys() == unstable[1].keys()
+    for name, speed in unstable[0].items():
+        assert unstable[1][name] == pytest.approx(speed, rel=SPEED_TOLERANCE), name
