@@ -29,7 +29,7 @@ def example() -> types.ModuleType:
     assert code is not None
     module = types.ModuleType("two_axle_wagon_example")
     sys.modules[module.__name__] = module
-    exec(compile(code.group(1), str(ARCHITECTURE), "exec"), module.__dict__)  # noqa: S102
+    exec(compile(code.group(1), str(ARCHITECTURE), "exec"), module.__dict__)
     yield module
     del sys.modules[module.__name__]
 
