@@ -7,8 +7,11 @@
   gravity roll term) and the per-wheelset linear wheel/rail contact;
 - ``model``: ``VehicleModel``, the generalised forces Q(q, q', V) and their exact
   Jacobian as a ``LinearSystem`` for the linear analyses;
+- ``suspension``: the axlebox pair and secondary suspension several families share;
 - ``mit``, ``locomotive``, ``three_piece``: one assembly function per family
-  configuration (truck6, vehicle15; loco17/loco21; freight25).
+  configuration (truck6, vehicle15; loco17/loco21; freight25);
+- ``linear``: those configurations under the linear-model names, with the builder
+  signature of ``solver.stability.families``.
 """
 
 from solver.assembly.bodies import Body, Point, ground
