@@ -48,10 +48,10 @@ def truck6(spec: VehicleSpec, truck: str = "front",
            assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> VehicleModel:
     """The front (s = +1) or rear (s = -1) truck on an inertial carbody (App. C, D)."""
     carbody = ground("carbody", height=_carbody_height(spec))
-    bodies, elements = _generic_truck(spec, "", 1 if truck == "front" else -1, carbody,
-                                      rolls=False)
-    return VehicleModel((*bodies, carbody), tuple(elements),
-                        _contacts(bodies, wheelset_force_blocks(spec, assumptions)))
+    wheelsets, frame, elements = _generic_truck(spec, "", 1 if truck == "front" else -1,
+                                                carbody, rolls=False)
+    return VehicleModel((*wheelsets, frame, carbody), tuple(elements),
+                        _contacts(wheelsets, wheelset_force_blocks(spec, assumptions)))
 
 
 def vehicle15(spec: VehicleSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS
@@ -62,16 +62,19 @@ def vehicle15(spec: VehicleSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS
                    {"lateral": body.mass + body.payload_mass, "yaw": body.yaw_inertia,
                     "roll": body.roll_inertia}, height=_carbody_height(spec))
     bodies: list[Body] = []
+    all_wheelsets: list[Body] = []
     elements: list[SpringDamper] = []
     for prefix, sign in (("truck1.", 1), ("truck2.", -1)):
-        truck_bodies, truck_elements = _generic_truck(spec, prefix, sign, carbody, rolls=True)
-        bodies += truck_bodies
+        wheelsets, frame, truck_elements = _generic_truck(spec, prefix, sign, carbody,
+                                                          rolls=True)
+        bodies += [*wheelsets, frame]
+        all_wheelsets += wheelsets
         elements += truck_elements
     weight = (body.mass + body.payload_mass) * GRAVITY
     elements.append(gravity_roll("carbody.gravity", carbody, weight,
                                  body.cg_height_above_secondary))
     return VehicleModel((*bodies, carbody), tuple(elements),
-                        _contacts(bodies, wheelset_force_blocks(spec, assumptions)))
+                        _contacts(all_wheelsets, wheelset_force_blocks(spec, assumptions)))
 
 
 def _carbody_height(spec: VehicleSpec) -> float:
@@ -79,13 +82,13 @@ def _carbody_height(spec: VehicleSpec) -> float:
             + spec.carbody.cg_height_above_secondary)
 
 
-def _contacts(bodies: list[Body], blocks: WheelsetForceBlocks
+def _contacts(wheelsets: list[Body], blocks: WheelsetForceBlocks
               ) -> tuple[WheelRailContact, ...]:
-    return tuple(WheelRailContact(b.name, blocks) for b in bodies if "wheelset" in b.name)
+    return tuple(WheelRailContact(w.name, blocks) for w in wheelsets)
 
 
 def _generic_truck(spec: VehicleSpec, prefix: str, sign: int, carbody: Body, rolls: bool
-                   ) -> tuple[list[Body], list[SpringDamper]]:
+                   ) -> tuple[list[Body], Body, list[SpringDamper]]:
     """Wheelsets, frame and the elements of one truck (primary, secondary, linkages)."""
     ws, tr = spec.wheelset, spec.truck
     x, b = sign * spec.carbody.truck_center_half_distance, tr.half_wheelbase
@@ -104,7 +107,7 @@ def _generic_truck(spec: VehicleSpec, prefix: str, sign: int, carbody: Body, rol
                                      spec.secondary)
     elements = (_primary(spec, wheelsets, frame) + secondary
                 + _linkages(spec, wheelsets, frame, carbody, sign))
-    return [*wheelsets, frame], elements
+    return wheelsets, frame, elements
 
 
 def _primary(spec: VehicleSpec, wheelsets: list[Body], frame: Body) -> list[SpringDamper]:

@@ -56,22 +56,23 @@ def freight_car(spec: ThreePieceFreightCarSpec,
                    {"lateral": body.mass, "yaw": body.yaw_inertia, "roll": body.roll_inertia},
                    height=body.cg_height_above_secondary)
     bodies: list[Body] = []
+    wheelsets: list[Body] = []
     elements: list[SpringDamper] = []
     for truck, sign in ((1, 1), (2, -1)):
-        truck_bodies, truck_elements = _truck(spec, truck, sign, carbody)
-        bodies += truck_bodies
+        truck_wheelsets, truck_bodies, truck_elements = _truck(spec, truck, sign, carbody)
+        bodies += truck_wheelsets + truck_bodies
+        wheelsets += truck_wheelsets
         elements += truck_elements
     elements.append(gravity_roll("carbody.gravity", carbody, body.mass * GRAVITY,
                                  body.cg_height_above_secondary))
     blocks = wheelset_force_blocks(spec, assumptions)
-    return VehicleModel((*bodies, carbody), tuple(elements), tuple(
-        WheelRailContact(b.name, blocks) for b in bodies if b.name.startswith("wheelset")),
-        BOOK_ORDER)
+    return VehicleModel((*bodies, carbody), tuple(elements),
+                        tuple(WheelRailContact(w.name, blocks) for w in wheelsets), BOOK_ORDER)
 
 
 def _truck(spec: ThreePieceFreightCarSpec, truck: int, sign: int, carbody: Body
-           ) -> tuple[list[Body], list[SpringDamper]]:
-    """Wheelsets, side frames, bolster and the elements of one truck."""
+           ) -> tuple[list[Body], list[Body], list[SpringDamper]]:
+    """Wheelsets, then side frames and bolster, and the elements of one truck."""
     b, d = spec.truck.half_wheelbase, spec.side_frame.half_spacing
     p, s = spec.primary, spec.secondary
     centre = sign * spec.carbody.truck_center_half_distance
@@ -105,7 +106,7 @@ def _truck(spec: ThreePieceFreightCarSpec, truck: int, sign: int, carbody: Body
                              s.nest_vertical_damping))
     elements.append(rotational_spring_damper(f"{bolster.name}.warp", bolster, frames[0], Z,
                                              s.warp_stiffness, s.warp_damping))
-    return [*wheelsets, *frames, bolster], elements + _center_plate(spec, bolster, carbody)
+    return wheelsets, [*frames, bolster], elements + _center_plate(spec, bolster, carbody)
 
 
 def _center_plate(spec: ThreePieceFreightCarSpec, bolster: Body, carbody: Body
