@@ -36,6 +36,31 @@ class VehicleModel:
     contacts: tuple[WheelRailContact, ...]
     order: tuple[str, ...] = ()
 
+    def __post_init__(self) -> None:
+        """Every body named once; every element, constraint and contact refers to a body or
+        coordinate of the model (ValueError naming the element otherwise)."""
+        names = [body.name for body in self.bodies]
+        if len(set(names)) != len(names):
+            raise ValueError(f"body names must be unique: {names}")
+        coordinates = {name for body in self.bodies for name in body.dof_names()}
+        for body in self.bodies:
+            for component, terms in body.constraints.items():
+                unknown = set(terms) - coordinates
+                if unknown:
+                    raise ValueError(f"{body.name}.{component} is constrained to unknown "
+                                     f"coordinates {sorted(unknown)}")
+        for element in self.elements:
+            for deflection in (element.deflection, element.offset):
+                unknown = {m.body for _, m in deflection.terms} - set(names)
+                if unknown:
+                    raise ValueError(f"element {element.name!r} measures unknown bodies "
+                                     f"{sorted(unknown)}")
+        for contact in self.contacts:
+            body = next((b for b in self.bodies if b.name == contact.wheelset), None)
+            if body is None or not {"lateral", "yaw"} <= set(body.dofs):
+                raise ValueError(f"wheel/rail contact on {contact.wheelset!r}: needs a body "
+                                 "of the model with lateral and yaw coordinates")
+
     @cached_property
     def dofs(self) -> tuple[str, ...]:
         natural = tuple(name for body in self.bodies for name in body.dof_names())
