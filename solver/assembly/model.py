@@ -56,8 +56,8 @@ class VehicleModel:
                     raise ValueError(f"element {element.name!r} measures unknown bodies "
                                      f"{sorted(unknown)}")
         for contact in self.contacts:
-            body = next((b for b in self.bodies if b.name == contact.wheelset), None)
-            if body is None or not {"lateral", "yaw"} <= set(body.dofs):
+            wheelset = next((b for b in self.bodies if b.name == contact.wheelset), None)
+            if wheelset is None or not {"lateral", "yaw"} <= set(wheelset.dofs):
                 raise ValueError(f"wheel/rail contact on {contact.wheelset!r}: needs a body "
                                  "of the model with lateral and yaw coordinates")
 
