@@ -224,6 +224,10 @@ class CreepCoefficients(SpecModel):
     f33: Force = Field(gt=0, description="f33, longitudinal creep coefficient, N")
 
 
+LinearTerms = Literal["mit-app-c", "full"]
+"""Which linear wheel/rail terms the stability models carry (``solver.stability.wheelrail``)."""
+
+
 class WheelRail(SpecModel):
     """Wheel/rail interaction: linearised geometry and creep (Table 2.3, App. C.2, G)."""
 
@@ -254,6 +258,15 @@ class WheelRail(SpecModel):
         default="table",
         description=("Curving: 'table' uses `tread`/`flange` below for every patch (MIT "
                      "Table 2.3); 'hertz' computes each patch's from its Hertz ellipse"),
+    )
+    linear_terms: LinearTerms = Field(
+        default="mit-app-c",
+        description=("Linear wheel/rail terms of the stability models: 'mit-app-c' the MIT "
+                     "report's App. C approximations (constant wheel loads, no roll rate in "
+                     "the lateral creepage, creep coefficients not at the patch load); 'full' adds "
+                     "the roll-rate creepage, the load transfer of the wheelset's roll balance, "
+                     "the patch-load creep coefficients and the contact-point lever of the yaw "
+                     "moment (docs/validation.md, \"Full linear wheel/rail terms\")"),
     )
     tread: CreepCoefficients = Field(description="Full-Kalker coefficients, tread patch")
     flange: CreepCoefficients = Field(description="Full-Kalker coefficients, flange patch")

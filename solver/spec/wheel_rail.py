@@ -15,7 +15,7 @@ from pydantic import Field
 
 from solver.spec.base import SpecModel
 from solver.spec.quantities import Angle, Dimensionless, Force, Length
-from solver.spec.vehicle import CreepCoefficients, WheelRail, Wheelset
+from solver.spec.vehicle import CreepCoefficients, LinearTerms, WheelRail, Wheelset
 
 
 class LinearWheelRail(SpecModel):
@@ -40,6 +40,15 @@ class LinearWheelRail(SpecModel):
     )
     nominal_normal_load: Force = Field(
         gt=0, description="Contact-patch normal load at which the coefficients are given, N"
+    )
+    linear_terms: LinearTerms = Field(
+        default="mit-app-c",
+        description=("Linear wheel/rail terms of the stability models: 'mit-app-c' the MIT "
+                     "report's App. C approximations (constant wheel loads, no roll rate in "
+                     "the lateral creepage, creep coefficients not at the patch load); 'full' adds "
+                     "the roll-rate creepage, the load transfer of the wheelset's roll balance, "
+                     "the patch-load creep coefficients and the contact-point lever of the yaw "
+                     "moment (docs/validation.md, \"Full linear wheel/rail terms\")"),
     )
     tread: CreepCoefficients = Field(description="Full-Kalker coefficients, tread patch")
     wheel_profile: str | None = Field(default=None, description="Wheel profile name or file")
