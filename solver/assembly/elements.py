@@ -121,9 +121,11 @@ def gravity_roll(name: str, body: Body, weight: float, height: float) -> SpringD
 
 @dataclass(frozen=True)
 class WheelRailContact:
-    """The linear wheel/rail forces of one wheelset over its (y, ψ): the App. C blocks of
+    """The linear wheel/rail forces of one wheelset over its (y, ψ): the blocks of
     ``solver.stability.wheelrail`` (creep ∝ 1/V, gyroscopic ∝ V, gravitational and creep
-    stiffness), Q = -(K w + (C_creep/V + V·C_gyro) w') with w = (y, ψ)."""
+    stiffness), Q = -(K w + (C_creep/V + V·C_gyro) w') with w = (y, ψ). App. C's or, with
+    ``wheel_rail.linear_terms = "full"``, with the roll rate and the load transfer: both act
+    through the wheelset's kinematic roll φ = σy/a (C-5), so (y, ψ) carries them."""
 
     wheelset: str
     blocks: WheelsetForceBlocks
