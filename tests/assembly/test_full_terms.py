@@ -120,3 +120,49 @@ def test_the_spec_field_reaches_freight25_and_the_assembled_car():
     model = three_piece.freight_car(car)
     assembled = scan(model.linear_system(), SpeedGrid()).critical_speed
     assert stability.analyze(car).critical_speed == pytest.approx(assembled, rel=1e-6)
+
+
+def _lateral_force_from_the_balance(spec, y: float, creep: float, roll_moment: float) -> float:
+    """Σ(F_CY + F_NY) of a wheelset displaced by y, with each patch's lateral creep force
+    ``creep`` in its contact plane and a roll moment I_wy·(V/r0)·ψ' on the wheelset (the
+    gyroscopic one, entering the balance as Kanoje's −I_WY θ'ψ'): the normal loads solved
+    exactly from the vertical and roll balance about the axle centre (Kanoje Sec. 3.2),
+    contact angles δ0 ± (Δ + σ)y/a in track axes, radii r0 ± λy, contacts at ±a."""
+    wr, ws = spec.wheel_rail, spec.wheelset
+    a, r0, lam = ws.contact_half_distance, ws.rolling_radius, wr.conicity
+    sides = np.array([1.0, -1.0])
+    angle = wr.contact_angle + sides * (wr.contact_angle_difference + wr.roll_coefficient) * y / a
+    radius = r0 + sides * lam * y
+    lateral, vertical = creep * np.cos(angle), sides * creep * np.sin(angle)
+    balance = np.array([np.cos(angle), sides * (a * np.cos(angle) - radius * np.sin(angle))])
+    rhs = np.array([spec.axle_load - vertical.sum(),
+                    -(sides * a * vertical + radius * lateral).sum() - roll_moment])
+    normal = np.linalg.solve(balance, rhs)
+    return float((lateral - sides * normal * np.sin(angle)).sum())
+
+
+@pytest.mark.parametrize("name", ["mit-conventional-heumann", "mit-conventional-new"])
+def test_load_transfer_terms_are_the_linearised_roll_balance(name):
+    """On the Heumann wheel's geometry (λ 0.2, δ0 0.195, Δ 4.0, σ 0.17: all different, so
+    beyond the wagon's cone) and the new wheel's (0.05, Δ = 0) the load-transfer terms are
+    the central differences of the exact balance: the gravitational stiffness, κ on the
+    lateral creep force and the lever of a roll moment."""
+    spec = presets.load(name)
+    blocks = wheelset_force_blocks(spec, Assumptions(full_terms=frozenset({"load_transfer"}),
+                                                     f12_sign=0.0, gyroscopic_sign=1.0))
+    f11 = wheelset_force_blocks(spec).damping_creep[0, 0] / 2
+    spin = spec.wheelset.spin_inertia / spec.wheelset.rolling_radius
+    c = np.cos(spec.wheel_rail.contact_angle)
+
+    def slope(argument: str, step: float) -> float:
+        """∂F_Y/∂argument at the centred state, central differences."""
+        at = {"y": 0.0, "creep": 0.0, "roll_moment": 0.0}
+        forward = _lateral_force_from_the_balance(spec, **{**at, argument: step})
+        backward = _lateral_force_from_the_balance(spec, **{**at, argument: -step})
+        return (forward - backward) / (2 * step)
+
+    assert blocks.stiffness[0, 0] == pytest.approx(-slope("y", 1e-6), rel=1e-6)
+    assert blocks.damping_creep[0, 0] / (2 * f11) == pytest.approx(
+        slope("creep", 1.0) / (2 * c), rel=1e-9)
+    assert -blocks.damping_gyro[0, 1] / spin == pytest.approx(slope("roll_moment", 1.0),
+                                                              rel=1e-9)
