@@ -2,51 +2,51 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
-from typing import Annotated, Any, TypeVar, cast
+import operator
+from functools import lru_cache, reduce
+from typing import TYPE_CHECKING, Annotated, Any, TypeVar, cast
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
 
 from app.errors import InvalidInput
-from solver import presets, stability
-from solver.spec import SpecError, SpecModel, VehicleSpec
-from solver.spec.freight import FreightWagonSpec
-from solver.spec.locomotive import LocomotiveSpec
-from solver.spec.three_piece import ThreePieceFreightCarSpec
+from solver import families, presets, stability
+from solver.families import FAMILIES, Analysis
+from solver.families import Vehicle as Vehicle  # re-exported: the app names it from here
+from solver.spec import SpecError, SpecModel
 from solver.stability.options import LinearOptions
 
 Override = float | str
 OptionsT = TypeVar("OptionsT")
-Vehicle = VehicleSpec | FreightWagonSpec | ThreePieceFreightCarSpec | LocomotiveSpec
-"""A whole-vehicle spec: one of the families ``solver.spec.spec_class`` dispatches to (the
-solver types them as their common base ``SpecModel``, which also covers sub-models)."""
 
 
 def _family(value: Any) -> str:
-    """The ``kind`` of a spec (a dict on input, a model on output); generic-truck if unset."""
+    """The ``kind`` of a spec (a dict on input, a model on output); the default if unset."""
     kind = value.get("kind") if isinstance(value, dict) else getattr(value, "kind", None)
-    return str(kind) if kind is not None else "generic-truck"
+    return str(kind) if kind is not None else families.DEFAULT_KIND
 
 
-FAMILY_TAGS = frozenset({"generic-truck", "three-piece-freight", "three-piece-freight-car",
-                         "locomotive"})
+FAMILY_TAGS = frozenset(FAMILIES)
 """The ``kind`` values that tag the members of ``VehicleFamily`` (validation errors carry
 the tag after ``spec`` in their location)."""
 
-VehicleFamily = Annotated[
-    Annotated[VehicleSpec, Tag("generic-truck")]
-    | Annotated[FreightWagonSpec, Tag("three-piece-freight")]
-    | Annotated[ThreePieceFreightCarSpec, Tag("three-piece-freight-car")]
-    | Annotated[LocomotiveSpec, Tag("locomotive")],
-    Discriminator(_family),
-]
+if TYPE_CHECKING:
+    VehicleFamily = Vehicle
+else:
+    VehicleFamily = Annotated[
+        reduce(operator.or_, (Annotated[f.spec_class, Tag(f.kind)] for f in FAMILIES.values())),
+        Discriminator(_family),
+    ]
 """A whole-vehicle spec chosen by its ``kind``, so that a bad spec's errors are those of its
 own family only (tried in turn, every other family's errors followed the real one)."""
+
+SPEC_DESCRIPTION = "A full vehicle spec (SI numbers or strings with units), by `kind`: " + \
+    ", ".join(f"{f.title} ({f.kind}{', default' if f.kind == families.DEFAULT_KIND else ''})"
+              for f in FAMILIES.values())
 
 
 def as_vehicle(spec: SpecModel) -> Vehicle:
     """``spec`` typed as the whole-vehicle family it is. A no-op at run time: presets and
-    ``spec_class`` only ever build one of these four families."""
+    ``spec_class`` only ever build one of the families."""
     return cast(Vehicle, spec)
 
 
@@ -72,12 +72,7 @@ class VehicleInput(BaseModel):
                     "\"1.08e5 lbf/ft\"}",
     )
     spec: VehicleFamily | None = Field(
-        default=None, description="A full vehicle spec (SI numbers or strings with units), by "
-                                  "`kind`: a generic-truck vehicle (generic-truck, default), the "
-                                  "three-piece freight wagon (three-piece-freight), a freight "
-                                  "car on three-piece trucks (three-piece-freight-car) or a "
-                                  "locomotive (locomotive)"
-    )
+        default=None, description=SPEC_DESCRIPTION)
 
     @model_validator(mode="after")
     def _one_source(self) -> VehicleInput:
@@ -104,25 +99,28 @@ class VehicleInput(BaseModel):
             ) from None
 
 
+ANALYSIS_FIELD: dict[Analysis, str] = {"nonlinear-hunting": "method", "curving": "preset",
+                                       "linear-stability": "model"}
+"""The request field a refused analysis is reported on (under ``where`` for options)."""
+
+
 def check_spec_family(kind: str, method: str, spec: Vehicle, model: str | None = None,
                       where: str = "options.") -> None:
-    """Curving needs a generic-truck vehicle (its App. H model has no side frames or truck
-    roll); the nonlinear method needs the freight wagon; a named linear model must belong to
-    the spec's family. 422 naming the rule (and the option field under ``where``) otherwise."""
-    freight = isinstance(spec, FreightWagonSpec)
-    if method == "nonlinear" and not freight:
-        raise InvalidInput([(f"{where}method", "the nonlinear method runs the three-piece "
-                                               "freight wagon (e.g. preset "
-                                               "indian-freight-empty); a "
-                                               f"{spec.kind!r} spec has only a linear model")])
-    if kind == "curving" and not isinstance(spec, VehicleSpec):
-        raise InvalidInput([("preset", "curving runs the generic-truck vehicles (MIT App. H); "
-                                       f"there is no curving model of a {spec.kind!r} spec")])
-    if kind == "stability" and method == "linear":
-        try:
+    """The spec's family must support the analysis (``solver.families``: curving, linear or
+    nonlinear stability) and a named linear model must be its own. 422 naming the rule (and
+    the option field under ``where``) otherwise."""
+    analysis: Analysis = ("curving" if kind == "curving" else
+                          "nonlinear-hunting" if method == "nonlinear" else "linear-stability")
+    field = ANALYSIS_FIELD[analysis]
+    location = field if field == "preset" else f"{where}{field}"
+    try:
+        families.require(spec, analysis)
+        if analysis == "linear-stability":
             stability.resolve_model(spec, model)
-        except ValueError as exc:
-            raise InvalidInput([(f"{where}model", str(exc))]) from None
+    except families.UnsupportedAnalysis as exc:
+        raise InvalidInput([(location, exc.message)]) from None
+    except ValueError as exc:
+        raise InvalidInput([(location, str(exc))]) from None
 
 
 def with_resolved_model(options: OptionsT, spec: SpecModel) -> OptionsT:

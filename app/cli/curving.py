@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import math
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, cast
 
 import typer
 
@@ -64,14 +64,14 @@ def curving_command(
 ) -> None:
     """Wheelset positions, contact forces, L/V and contact-patch work on a curve."""
     from app.cli.inputs import load_spec, parse_assignments
-    from solver import curving
-    from solver.spec import VehicleSpec
+    from solver import curving, families
 
-    spec = load_spec(source, set_ or [])
-    if not isinstance(spec, VehicleSpec):
-        raise typer.BadParameter(f"curving runs the generic-truck vehicles (MIT App. H); there "
-                                 f"is no curving model of a {spec.kind!r} spec",
-                                 param_hint="PRESET_OR_SPEC_FILE")
+    loaded = load_spec(source, set_ or [])
+    try:
+        families.require(loaded, "curving")
+    except families.UnsupportedAnalysis as exc:
+        raise typer.BadParameter(exc.message, param_hint="PRESET_OR_SPEC_FILE") from None
+    spec = cast("VehicleSpec", loaded)  # the curving family's spec class (solver.families)
     try:
         condition = curving.CurveCondition(
             degree_of_curve=degree_of_curve, radius=radius, superelevation=superelevation,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any, cast
 
 import typer
 
@@ -14,35 +14,22 @@ from app.cli.output import Column, echo, print_table, quantity, write_csv
 
 if TYPE_CHECKING:  # the command imports the solver lazily (start-up time); these are types
     from solver.nonlinear import BifurcationDiagram, NonlinearCriticalSpeed, SimulationResult
-    from solver.spec import SpecModel
     from solver.spec.freight import FreightWagonSpec
 
 Table = tuple[list[Column], Iterable[list[Any]]]
 
 
 def _load(source: str, assignments: list[str]) -> FreightWagonSpec:
-    """A preset name or a JSON spec file of kind ``three-piece-freight``, with overrides."""
-    from app.cli.inputs import parse_assignments
-    from solver import presets
-    from solver.spec import SpecError
-    from solver.spec.freight import FreightWagonSpec
+    """A preset name or a JSON spec file of a family with nonlinear hunting, with overrides."""
+    from app.cli.inputs import load_spec
+    from solver import families
 
-    spec: SpecModel
+    spec = load_spec(source, assignments)
     try:
-        path = Path(source)
-        if path.suffix == ".json" or path.is_file():
-            spec = FreightWagonSpec.parse(json.loads(path.read_text()))
-        else:
-            spec = presets.load(source)
-        if not isinstance(spec, FreightWagonSpec):
-            raise typer.BadParameter(
-                f"{source!r} is not a three-piece freight wagon; try indian-freight-empty",
-                param_hint="PRESET_OR_SPEC_FILE")
-        return spec.with_overrides(parse_assignments(assignments))
-    except (SpecError, presets.UnknownPresetError) as exc:
-        raise typer.BadParameter(str(exc), param_hint="PRESET_OR_SPEC_FILE / --set") from None
-    except (OSError, json.JSONDecodeError) as exc:
-        raise typer.BadParameter(f"cannot read {source}: {exc}") from None
+        families.require(spec, "nonlinear-hunting")
+    except families.UnsupportedAnalysis as exc:
+        raise typer.BadParameter(exc.message, param_hint="PRESET_OR_SPEC_FILE") from None
+    return cast("FreightWagonSpec", spec)  # the nonlinear family's spec class
 
 
 def hunting(

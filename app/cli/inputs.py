@@ -47,14 +47,5 @@ def load_spec(source: str, assignments: list[str]) -> Vehicle:
         raise typer.BadParameter(str(exc), param_hint="PRESET_OR_SPEC_FILE / --set") from None
     except (OSError, json.JSONDecodeError) as exc:
         raise typer.BadParameter(f"cannot read {source}: {exc}") from None
-    register_linear_model(spec)
     # a preset or a spec_class family: always a whole vehicle, not a sub-model
     return cast("Vehicle", spec)
-
-
-def register_linear_model(spec: SpecModel) -> None:
-    """Import the module that registers the spec family's linear model when it lives outside
-    ``solver.stability`` (the freight wagon's linearisation: ``solver.nonlinear``). The
-    command line imports lazily, so nothing has done it as a side effect."""
-    if getattr(spec, "kind", None) == "three-piece-freight":
-        import solver.nonlinear  # noqa: F401

@@ -4,8 +4,7 @@
   events, limit-cycle amplitude and frequency;
 - ``linearize(spec, speed) -> (A, labels)``: the state matrix about the centred state;
 - ``linear_critical_speed(spec)``: every zero-damping crossing of its least-damped mode, by
-  the stability scan (importing this package registers the wagon's linear model, ``wagon42``,
-  with ``solver.stability``);
+  the stability scan (the wagon's linear model ``wagon42`` of ``solver.families``);
 - ``critical_speed(spec, method="continuation" | "ramp")``: the nonlinear critical speed, the
   fold of the hunting branch (path-following, default) or by a speed ramp-down;
 - ``bifurcation_diagram(spec, speed_range)``: the hunting orbits followed in speed from the

@@ -4,8 +4,8 @@ The freight wagon of Kanoje et al. (issue 6) is linearised numerically about its
 state (``solver.nonlinear.linearize``), with massless first-order rails, so it has no
 M, C, K form; :class:`FirstOrderSystem` gives the stability scan and the mode shapes what
 they need: state matrices at any speed and the names of the position coordinates (the
-first ``len(dofs)`` states). Importing this module registers the wagon's family
-(model ``wagon42``) with ``solver.stability``, so ``stability.analyze`` and
+first ``len(dofs)`` states). The family registry (``solver.families``) names it as the
+wagon's linear model ``wagon42``, so ``stability.analyze`` and
 :func:`linear_critical_speed` run one and the same scan (``stability.critical_speed.scan``):
 every zero-damping crossing of the least-damped mode, refined by Brent's method.
 """
@@ -24,7 +24,6 @@ from solver.nonlinear.linearization import linearize
 from solver.nonlinear.states import coordinate_labels
 from solver.spec.freight import FreightWagonSpec
 from solver.stability.critical_speed import Crossing, SpeedGrid, scan
-from solver.stability.families import LinearFamily, register
 
 
 @dataclass(frozen=True)
@@ -50,12 +49,6 @@ def freight_wagon_model(spec: FreightWagonSpec) -> FirstOrderSystem:
     """The wagon's state matrix A(V) about the centred state (``linearize``)."""
     return FirstOrderSystem(tuple(coordinate_labels()), lambda v: linearize(spec, v)[0],
                             coordinate_mass(spec))
-
-
-register(LinearFamily(
-    FreightWagonSpec, {"wagon42": lambda spec, _truck, _assumptions: freight_wagon_model(spec)},
-    default_model="wagon42", registered_by="solver.nonlinear",
-))
 
 
 @dataclass(frozen=True)

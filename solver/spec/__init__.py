@@ -17,18 +17,12 @@ from solver.spec.vehicle import (
 
 
 def spec_class(data: dict[str, Any]) -> type[SpecModel]:
-    """The spec family of a stored or submitted spec dictionary, by its ``kind``
-    (generic-truck when absent)."""
-    from solver.spec.freight import FreightWagonSpec
-    from solver.spec.locomotive import LocomotiveSpec
-    from solver.spec.three_piece import ThreePieceFreightCarSpec
+    """The spec class of a stored or submitted spec dictionary, by its ``kind``
+    (``solver.families``; the default family when absent or unknown, whose validation then
+    names the bad ``kind``)."""
+    from solver.families import DEFAULT_KIND, FAMILIES
 
-    families: dict[str, type[SpecModel]] = {
-        "three-piece-freight": FreightWagonSpec,
-        "three-piece-freight-car": ThreePieceFreightCarSpec,
-        "locomotive": LocomotiveSpec,
-    }
-    return families.get(data.get("kind", ""), VehicleSpec)
+    return FAMILIES.get(data.get("kind", DEFAULT_KIND), FAMILIES[DEFAULT_KIND]).spec_class
 
 
 __all__ = [

@@ -13,10 +13,7 @@ from typing import Literal, overload
 import numpy as np
 
 from solver.mechanics.system import LinearModel
-from solver.spec import SpecModel, VehicleSpec
-from solver.spec.locomotive import LocomotiveSpec
-from solver.spec.three_piece import ThreePieceFreightCarSpec
-from solver.stability import freight25, locomotive, truck6, vehicle15
+from solver.spec import SpecModel
 from solver.stability.critical_speed import (
     BATCH_GRID,
     SpeedGrid,
@@ -24,8 +21,8 @@ from solver.stability.critical_speed import (
     first_crossings,
     scan,
 )
-from solver.stability.families import LinearFamily, family_of, register, resolve_model
 from solver.stability.families import build as _build
+from solver.stability.families import family_of, resolve_model
 from solver.stability.inverse import solve_for_critical_speed
 from solver.stability.modal import modes
 from solver.stability.options import Options
@@ -36,7 +33,6 @@ from solver.stability.wheelrail import DEFAULT_ASSUMPTIONS, Assumptions
 __all__ = [
     "Assumptions",
     "InverseDesignResult",
-    "LinearFamily",
     "ModelName",
     "Options",
     "SpeedGrid",
@@ -45,38 +41,15 @@ __all__ = [
     "build_model",
     "critical_speeds",
     "family_of",
-    "register",
     "resolve_model",
     "solve_for_critical_speed",
 ]
 
-register(LinearFamily(
-    VehicleSpec,
-    {"truck6": truck6.model, "vehicle15": lambda spec, _truck, a: vehicle15.model(spec, a)},
-    default_model="truck6",
-))
-register(LinearFamily(
-    ThreePieceFreightCarSpec, {"freight25": lambda spec, _truck, a: freight25.model(spec, a)},
-    default_model="freight25",
-))
-LOCOMOTIVE_MODELS = {"loco17": 2, "loco21": 3}
-"""Locomotive model name -> axles per truck it represents."""
-register(LinearFamily(
-    LocomotiveSpec,
-    {name: (lambda spec, _truck, a: locomotive.model(spec, a)) for name in LOCOMOTIVE_MODELS},
-    default_model=lambda spec: "loco17" if spec.axles_per_truck == 2 else "loco21",
-    fits=lambda spec, name: None if LOCOMOTIVE_MODELS[name] == spec.axles_per_truck else (
-        f"model {name!r} has {LOCOMOTIVE_MODELS[name]}-axle trucks; the spec has "
-        f"axles_per_truck {spec.axles_per_truck}"),
-))
-
-
 def build_model(spec: SpecModel, model: str | None = None, truck: str = "front",
                 assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> LinearModel:
     """The linear model of ``spec``: ``model`` of its family, or the family's default
-    (generic-truck vehicle: the 6-DOF front/rear truck or the 15-DOF vehicle; three-piece
-    freight car: freight25; locomotive: loco17 or loco21 by its axles per truck; freight
-    wagon: the linearisation of its nonlinear model, registered by ``solver.nonlinear``)."""
+    (``solver.families``: e.g. the 6-DOF front/rear truck or the 15-DOF vehicle of a
+    generic-truck vehicle, the wagon's linearisation of its nonlinear model)."""
     return _build(spec, model, truck, assumptions)
 
 

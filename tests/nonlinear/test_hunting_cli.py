@@ -1,6 +1,7 @@
 """``raildyn hunting`` end to end (typer runner)."""
 
 import json
+import re
 
 import pytest
 from typer.testing import CliRunner
@@ -24,7 +25,9 @@ def test_hunting_json_and_plot(tmp_path):
 def test_hunting_rejects_a_non_freight_preset():
     result = CliRunner().invoke(cli, ["hunting", "mit-conventional-new"])
     assert result.exit_code != 0
-    assert "three-piece freight wagon" in result.output
+    words = " ".join(re.sub("[│╭╮╰╯─]", " ", result.output).split())
+    assert "not available for the MIT generic truck family" in words
+    assert "e.g. preset indian-freight-empty" in words
 
 
 def test_bifurcation_plot_marks_hopf_and_folds(tmp_path):

@@ -1,0 +1,149 @@
+"""The family registry (issue 25): one declaration of each family's spec class, linear
+models and analyses, and every other view derived from it."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import typing
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from app.cli.choices import Model
+from app.errors import InvalidInput
+from app.vehicles import FAMILY_TAGS, VehicleInput, check_spec_family
+from solver import families, presets, stability
+from solver.families import FAMILIES, UnsupportedAnalysis
+from solver.spec import SpecError, spec_class
+from solver.stability.result import ModelName
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_spec_class_and_the_http_union_are_the_registry():
+    assert {kind: spec_class({"kind": kind}) for kind in FAMILIES} == {
+        kind: f.spec_class for kind, f in FAMILIES.items()}
+    assert spec_class({}) is FAMILIES[families.DEFAULT_KIND].spec_class
+    assert set(FAMILIES) == FAMILY_TAGS
+    assert set(typing.get_args(families.Vehicle)) == {f.spec_class for f in FAMILIES.values()}
+    for f in FAMILIES.values():
+        spec = VehicleInput(preset=f.example_preset).resolve()
+        assert type(spec) is f.spec_class and families.family_of(spec) is f
+        parsed = VehicleInput.model_validate({"spec": spec.model_dump()}).resolve()
+        assert type(parsed) is f.spec_class
+
+
+def test_the_static_model_names_are_the_registry_s():
+    """ModelName (a Literal for the schema) and the CLI's --model choices list exactly the
+    registry's linear models."""
+    assert sorted(typing.get_args(ModelName)) == sorted(families.linear_model_names())
+    assert sorted(m.value for m in Model) == sorted(families.linear_model_names())
+
+
+@pytest.mark.parametrize("kind", list(FAMILIES))
+def test_every_linear_model_of_every_family_builds(kind):
+    family = FAMILIES[kind]
+    spec = presets.load(family.example_preset)
+    for name in family.linear_models:
+        if family.fits(spec, name) is None:
+            assert stability.build_model(spec, name).size > 0
+        else:
+            with pytest.raises(ValueError, match=name):
+                stability.resolve_model(spec, name)
+    assert stability.resolve_model(spec, None) == family.default_model_for(spec)
+
+
+def test_an_unsupported_analysis_names_the_family_and_the_analysis():
+    spec = presets.load("locomotive-4axle")
+    with pytest.raises(UnsupportedAnalysis) as caught:
+        families.require(spec, "curving")
+    error = caught.value
+    assert isinstance(error, SpecError) and isinstance(error, ValueError)
+    assert error.errors[0][0] == "kind"
+    for words in ("'locomotive'", "steady-state curving", "generic-truck",
+                  "mit-conventional-new"):
+        assert words in error.message
+    with pytest.raises(InvalidInput) as refused:
+        check_spec_family("curving", "linear", spec)
+    assert refused.value.errors == [("preset", error.message)]
+    with pytest.raises(InvalidInput) as refused:
+        check_spec_family("stability", "nonlinear", spec)
+    assert refused.value.errors[0][0] == "options.method"
+    assert "indian-freight-empty" in refused.value.errors[0][1]
+
+
+def test_the_checks_follow_the_registry(monkeypatch):
+    """Take curving from the generic truck and give nonlinear hunting to the locomotive:
+    the service's and the command line's checks follow (they hold no list of their own)."""
+    truck, loco = FAMILIES["generic-truck"], FAMILIES["locomotive"]
+    monkeypatch.setitem(FAMILIES, "generic-truck",
+                        replace(truck, analyses=truck.analyses - {"curving"}))
+    monkeypatch.setitem(FAMILIES, "locomotive",
+                        replace(loco, analyses=loco.analyses | {"nonlinear-hunting"}))
+    mit = presets.load("mit-conventional-new")
+    with pytest.raises(InvalidInput) as refused:
+        check_spec_family("curving", "linear", mit)
+    assert "is not available for the MIT generic truck" in refused.value.errors[0][1]
+    check_spec_family("stability", "nonlinear", presets.load("locomotive-4axle"))
+    from typer.testing import CliRunner
+
+    from app.cli import cli
+
+    result = CliRunner().invoke(cli, ["curving", "mit-conventional-new",
+                                      "--degree-of-curve", "5"])
+    words = " ".join(re.sub("[│╭╮╰╯─]", " ", result.output).split())
+    assert result.exit_code == 2 and "curving (MIT App. H) is not available" in words
+    assert "curving: no" in _table_row(families.capability_table(), "generic-truck")
+
+
+def _table_row(table: str, kind: str) -> str:
+    head = [cell.strip() for cell in table.splitlines()[0].strip("|").split("|")]
+    row = next(line for line in table.splitlines() if f"(`{kind}`)" in line)
+    cells = [cell.strip() for cell in row.strip("|").split("|")]
+    return "; ".join(f"{h}: {c}" for h, c in zip(head, cells, strict=True))
+
+
+def test_docs_api_carries_the_registry_s_capability_table():
+    text = (ROOT / "docs" / "api.md").read_text()
+    assert families.capability_table() in text, (
+        "docs/api.md's capability table is stale: paste solver.families.capability_table()")
+
+
+KINDS = "|".join(re.escape(kind) for kind in FAMILIES)
+FAMILY_LIST = re.compile(
+    rf"""(Tag\(|[=!]=\s*|\{{\s*)["']({KINDS})["']|["']({KINDS})["']\s*:"""
+    r"|(if|elif|and|or|not) isinstance\([^)]*\b(VehicleSpec|FreightWagonSpec|"
+    r"ThreePieceFreightCarSpec|LocomotiveSpec)\b"
+    r"|import solver\.nonlinear\s+# noqa|\bLinearFamily\(")
+"""What the old lists looked like: a dict keyed by kind, a Tag, a kind compared, a branch
+on a family's spec class, an import for its registration side effect."""
+ALLOWED = {"solver/families.py", "solver/presets/chapter7.py"}
+"""The registry itself, and a preset that states its own kind."""
+
+
+def test_no_other_list_of_what_a_family_supports():
+    found = [f"{path.relative_to(ROOT)}:{n}: {line.strip()}"
+             for top in ("app", "solver") for path in sorted((ROOT / top).rglob("*.py"))
+             if str(path.relative_to(ROOT)) not in ALLOWED
+             for n, line in enumerate(path.read_text().splitlines(), 1)
+             if FAMILY_LIST.search(line)]
+    assert not found, "derive these from solver.families:\n" + "\n".join(found)
+
+
+def test_the_wagon_s_linear_model_needs_no_import_side_effect():
+    """``stability.build_model`` and ``analyze`` of the wagon in a fresh interpreter, with
+    nothing imported first (the registry imports the model when it builds it)."""
+    code = (
+        "from solver import presets, stability\n"
+        "spec = presets.load('indian-freight-empty')\n"
+        "assert stability.build_model(spec).size == 17\n"
+        "r = stability.analyze(spec, grid=stability.SpeedGrid(minimum=30, maximum=50, "
+        "count=3))\n"
+        "print(r.model)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=False, cwd=ROOT, timeout=600)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "wagon42"
