@@ -44,11 +44,10 @@ def run_stability(claim: Claim, db: Database) -> dict[str, Any]:
         # submission (check_spec_family) only queues nonlinear options for the freight wagon
         wagon = cast(FreightWagonSpec, spec)
         out: dict[str, Any] = json.loads(
-            nonlinear.critical_speed(wagon, **options.arguments()).model_dump_json())
+            nonlinear.critical_speed(wagon, options).model_dump_json())
         return out
     try:
-        result = stability.analyze(spec, model=options.model, truck=options.truck,
-                                   grid=options.grid())
+        result = stability.analyze(spec, options)
     except SpecError as exc:
         raise PermanentJobError("invalid_spec", str(exc), exc.errors) from None
     data: dict[str, Any] = json.loads(result.model_dump_json())  # NaN and inf become null

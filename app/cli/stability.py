@@ -51,7 +51,7 @@ def stability(
         options = Options(model=model_name, truck=truck.value, speed_max=speed_max)
     except ValidationError as exc:
         raise typer.BadParameter(str(exc), param_hint="--speed-max") from None
-    result = analyze(spec, model=options.model, truck=options.truck, grid=options.grid())
+    result = analyze(spec, options)
     if plot is not None:
         from app.cli.figures import save
         from app.plots.analysis import damping_and_frequency

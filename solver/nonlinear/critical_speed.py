@@ -52,6 +52,7 @@ from typing import Literal, cast
 
 import numpy as np
 
+from solver.families import require
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
 from solver.nonlinear.continuation import (
@@ -64,6 +65,7 @@ from solver.nonlinear.hunting_kind import HuntingKind
 from solver.nonlinear.limit_cycle import Oscillation
 from solver.nonlinear.linear_model import linear_critical_speed
 from solver.nonlinear.linearization import least_damped_mode, linearize
+from solver.nonlinear.options import DEFAULT_OPTIONS, NonlinearOptions
 from solver.nonlinear.result import BranchPoint, CoexistingHunting, NonlinearCriticalSpeed
 from solver.nonlinear.shooting import ShootingError
 from solver.nonlinear.simulation import SimulationResult, centred_state, simulate
@@ -115,11 +117,15 @@ def _point(run: SimulationResult, persistent: bool) -> BranchPoint:
 
 def critical_speed(
     spec: FreightWagonSpec,
-    method: Literal["continuation", "ramp"] = "continuation",
-    **ramp_options: float | None,
+    options: NonlinearOptions = DEFAULT_OPTIONS,
+    *,
+    method: Literal["continuation", "ramp"] | None = None,
 ) -> NonlinearCriticalSpeed:
-    """Nonlinear critical speed (m/s) of ``spec`` by ``method``; ``ramp_options`` are those
-    of :func:`ramp_critical_speed` (used by the ramp, and by the continuation's fallback).
+    """Nonlinear critical speed (m/s) of ``spec`` with ``options`` (the
+    :class:`NonlinearOptions` the service stores; ``method`` replaces its
+    ``nonlinear_method``): the ramp's options are those of :func:`ramp_critical_speed`
+    (used by the ramp, and by the continuation's fallback). A spec of a family without
+    nonlinear hunting is ``solver.families.UnsupportedAnalysis``.
 
     When the continuation from the Hopf point ends without reaching a stable orbit
     (``bifurcation.stopped`` says why: e.g. at K_PX ≥ 1e7 N/m the symmetric branch zig-zags
@@ -139,10 +145,12 @@ def critical_speed(
     the fold, that attractor outlives the orbits followed and sets the critical speed
     (``method="tracking"``, ``fold_speed`` still the fold). From the ramp's cycles, the
     stretches and the tracking below them already start at its lowest cycles."""
-    # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
-    if method == "ramp":
-        return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
-    if method != "continuation":
+    require(spec, "nonlinear-hunting")
+    chosen = method or options.nonlinear_method
+    ramp_options = options.ramp_arguments()
+    if chosen == "ramp":
+        return ramp_critical_speed(spec, **ramp_options)
+    if chosen != "continuation":
         raise ValueError("method must be 'continuation' or 'ramp'")
     try:
         diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, stability="folds")
@@ -150,7 +158,7 @@ def critical_speed(
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=None,
                                       method="continuation")
     seeds: list[Attractor] = []
-    ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
+    ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)
     hopf_fold = NonlinearCriticalSpeed(
         critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
         branch=ramp.branch, method="continuation", fold_speed=diagram.fold_speed,
@@ -404,12 +412,12 @@ def _add_seed(seeds: list[Attractor], run: SimulationResult, kind: HuntingKind) 
 
 def ramp_critical_speed(
     spec: FreightWagonSpec,
-    speed_start: float | None = None,
-    speed_step: float = 2.5,
-    tolerance: float = 0.25,
-    duration: float = 8.0,
-    settle: float = 16.0,
-    speed_min: float = 5.0,
+    speed_start: float | None = DEFAULT_OPTIONS.speed_start,
+    speed_step: float = DEFAULT_OPTIONS.speed_step,
+    tolerance: float = DEFAULT_OPTIONS.tolerance,
+    duration: float = DEFAULT_OPTIONS.duration,
+    settle: float = DEFAULT_OPTIONS.settle,
+    speed_min: float = DEFAULT_OPTIONS.speed_min,
     seeds: list[Attractor] | None = None,
     start: Attractor | None = None,
     kind: HuntingKind | None = None,

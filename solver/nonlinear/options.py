@@ -42,10 +42,13 @@ class NonlinearOptions(BaseModel):
     speed_min: Quantity("m/s") = Field(  # type: ignore[valid-type]
         default=5.0, gt=0, le=200, description="Lowest speed the ramp-down visits, m/s")
 
-    def arguments(self) -> dict[str, Any]:
-        """Keyword arguments of :func:`solver.nonlinear.critical_speed`."""
-        return {"method": self.nonlinear_method,
-                **self.model_dump(exclude={"method", "nonlinear_method"})}
+    def ramp_arguments(self) -> dict[str, Any]:
+        """Keyword arguments of the ramp-down (``critical_speed.ramp_critical_speed``)."""
+        return self.model_dump(exclude={"method", "nonlinear_method"})
+
+
+DEFAULT_OPTIONS = NonlinearOptions(method="nonlinear")
+"""The nonlinear critical speed's defaults: the only place they are written."""
 
 
 Options = NonlinearOptions

@@ -15,6 +15,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from solver.families import require
 from solver.nonlinear import integrator, model
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
@@ -132,7 +133,9 @@ def simulate(
     clearance, and the carbody's share of the kinetic energy over the same window (truck or
     body hunting, ``solver.nonlinear.hunting_kind``). Steps are capped at
     ``max_step`` (s; a flange contact lasts ≈10 ms) so that no contact is stepped over.
+    A spec of a family without nonlinear hunting is ``solver.families.UnsupportedAnalysis``.
     """
+    require(spec, "nonlinear-hunting")
     p = P.pack(spec, speed)
     clearance = p[P.FLANGE_CLEARANCE]
     if initial_state is None:

@@ -1,6 +1,6 @@
 """Linear hunting stability (MIT report Chapter 3, App. C, D, E; Garg & Dukkipati ch. 7).
 
-``analyze(spec, model=...)`` scans the least-damped mode over speed, reports every
+``analyze(spec, options)`` scans the least-damped mode over speed, reports every
 zero-damping crossing and follows every mode branch by name (``tracking``);
 ``critical_speeds(specs)`` is the batched path for studies;
 ``solve_for_critical_speed`` is the inverse design of Table 5.1.
@@ -45,6 +45,9 @@ __all__ = [
     "solve_for_critical_speed",
 ]
 
+DEFAULT_OPTIONS = Options()
+"""The defaults of ``analyze`` (those of :class:`Options`)."""
+
 def build_model(spec: SpecModel, model: str | None = None, truck: str = "front",
                 assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> LinearModel:
     """The linear model of ``spec``: ``model`` of its family, or the family's default
@@ -53,15 +56,23 @@ def build_model(spec: SpecModel, model: str | None = None, truck: str = "front",
     return _build(spec, model, truck, assumptions)
 
 
-def analyze(spec: SpecModel, model: str | None = None, truck: str = "front",
-            grid: SpeedGrid = SpeedGrid(),
+def analyze(spec: SpecModel, options: Options | None = None, *, model: str | None = None,
+            truck: str | None = None, grid: SpeedGrid | None = None,
             assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> StabilityResult:
     """Eigenvalues vs speed, every zero-damping crossing, and the modes at the critical speed.
 
-    The modes are given at the critical speed, or at ``grid.maximum`` when the spec is
-    stable over the whole range.
+    ``options`` is the :class:`Options` (LinearOptions) the service stores; a script may
+    instead name ``model``, ``truck`` and ``grid``, each defaulting to that of
+    ``Options()``. The modes are given at the critical speed, or at ``grid.maximum`` when
+    the spec is stable over the whole range. A family without linear stability, or a model
+    of another family, is a ValueError naming both (``solver.families``).
     """
-    model = resolve_model(spec, model)
+    if options is not None and (model, truck, grid) != (None, None, None):
+        raise TypeError("give analyze() either options or model/truck/grid, not both")
+    chosen = options or DEFAULT_OPTIONS
+    model = resolve_model(spec, model or chosen.model)
+    truck = truck or chosen.truck
+    grid = grid or chosen.grid()
     system = build_model(spec, model, truck, assumptions)
     values, vectors = np.linalg.eig(system.state_matrices(grid.speeds()))
     result = scan(system, grid, values)

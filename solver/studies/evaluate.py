@@ -120,7 +120,7 @@ def _nonlinear(specs: dict[int, SpecModel], rows: list[dict[str, Any]],
 
     for k, spec in specs.items():
         # the nonlinear method is the freight wagon's (FreightWagonSpec)
-        result = nonlinear.critical_speed(cast("FreightWagonSpec", spec), **options.arguments())
+        result = nonlinear.critical_speed(cast("FreightWagonSpec", spec), options)
         rows[k]["critical_speed"] = result.critical_speed
         rows[k]["linear_critical_speed"] = result.linear_critical_speed
         rows[k].update(_hunting_speeds(result))
