@@ -154,25 +154,31 @@ def critical_speed(
         raise ValueError("method must be 'continuation' or 'ramp'")
     try:
         diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, stability="folds")
-    except ValueError:
+    except ValueError as exc:  # no Hopf point to start from, or its first orbit failed
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=None,
-                                      method="continuation")
+                                      method="continuation",
+                                      declined={"hopf-continuation": str(exc)})
     seeds: list[Attractor] = []
     ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)
     hopf_fold = NonlinearCriticalSpeed(
         critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
         branch=ramp.branch, method="continuation", fold_speed=diagram.fold_speed,
         bifurcation=diagram) if diagram.stopped.startswith(CRITICAL_SPEED_FOUND) else None
+    declined = {} if hopf_fold else {
+        "hopf-continuation": f"the branch from the Hopf point found no stable orbit: "
+                             f"{diagram.stopped}"}
     kind = ramp.hunting_kind
     if kind is None:  # the ramp found no cycle, so there is nothing to follow below
-        return hopf_fold or ramp.model_copy(update={"fold_speed": diagram.fold_speed,
-                                                    "bifurcation": diagram})
+        return hopf_fold or ramp.model_copy(update={
+            "fold_speed": diagram.fold_speed, "bifurcation": diagram,
+            "declined": {**declined, **ramp.declined}})
     seeds.sort(key=lambda seed: seed.speed)
     result = (_lowest_hunting(spec, hopf_fold, seeds, kind) if hopf_fold
               else _from_ramp(spec, diagram, ramp, seeds, kind))
     coexisting = (None if result.critical_speed is None
                   else coexisting_hunting(spec, result.critical_speed, OTHER_KIND[kind]))
-    return result.model_copy(update={"hunting_kind": kind, "coexisting": coexisting})
+    return result.model_copy(update={"hunting_kind": kind, "coexisting": coexisting,
+                                     "declined": {**declined, **result.declined}})
 
 
 OTHER_KIND: dict[HuntingKind, HuntingKind] = {"truck": "body", "body": "truck"}
@@ -443,7 +449,10 @@ def ramp_critical_speed(
     linear = linear_critical_speed(spec).critical_speed
     top = start.speed if start else speed_start or (1.15 * linear if linear else None)
     if top is None:
-        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear)
+        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
+                                      declined={"ramp": "linearly stable over the scan and "
+                                                        "no speed_start: no speed to start "
+                                                        "the ramp-down from"})
     first = (simulate(spec, top, duration, initial_state=start.state, initial_mode=start.mode,
                       window=0.5 * duration) if start
              else settle_on_limit_cycle(spec, top, duration, settle)[0])
@@ -458,8 +467,11 @@ def ramp_critical_speed(
     started = first.hunting_kind == followed if start else _cycle(first).persistent
     branch = [_point(first, started)]
     if not started or followed is None:
-        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
-                                      branch=branch)
+        why = ("climbs the flange" if first.climbed else
+               f"is not on a persisting {(followed or '') + ' ' if start else ''}hunting cycle")
+        return NonlinearCriticalSpeed(
+            critical_speed=None, linear_critical_speed=linear, branch=branch,
+            declined={"ramp": f"the run at the start speed {top:.3f} m/s {why}"})
     _add_seed(seeds, first, followed)
     last = first
 

@@ -88,6 +88,13 @@ class NonlinearCriticalSpeed(BaseModel):
                                   "(just above the Hopf point), the only kind the critical "
                                   "speed follows down (the carbody holds more than half of a "
                                   "body-hunting cycle's kinetic energy)")
+    declined: dict[str, str] = Field(
+        default_factory=dict, description=(
+            "Why a strategy did not give the answer, by strategy: hopf-continuation (the "
+            "branch from the Hopf point: no Hopf point, its orbit failed, or it found no "
+            "stable orbit, when the ramp's cycles or the tracking answered), ramp (no speed "
+            "to start from, or no persisting cycle at the start speed); empty when the "
+            "first strategy answered"))
     coexisting: CoexistingHunting | None = Field(
         default=None, description="Continuation: hunting of the other kind met by a release "
                                   "from the least-damped mode 0.1 m/s below the critical "

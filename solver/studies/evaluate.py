@@ -124,12 +124,10 @@ def _nonlinear(specs: dict[int, SpecModel], rows: list[dict[str, Any]],
         rows[k]["critical_speed"] = result.critical_speed
         rows[k]["linear_critical_speed"] = result.linear_critical_speed
         rows[k].update(_hunting_speeds(result))
-        if result.linear_critical_speed is None:
-            rows[k]["error"] = (f"linearly stable up to {stability.SpeedGrid().maximum:.0f} "
-                                "m/s: no speed to start the ramp-down from")
-        elif result.critical_speed is None:
-            rows[k]["error"] = ("no hunting cycle at the ramp's start speed (1.15 x the Hopf "
-                                "point): the release there decays or climbs the flange")
+        if result.critical_speed is None:
+            rows[k]["error"] = "; ".join(
+                f"{strategy}: {why}" for strategy, why in result.declined.items()
+            ) or "no sustained hunting found"
         progress(1)
 
 

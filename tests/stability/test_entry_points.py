@@ -70,3 +70,23 @@ def test_the_ramp_s_defaults_are_the_options_defaults():
         CRITICAL_SPEED.ramp_critical_speed).parameters.items()
         if name in DEFAULT_OPTIONS.ramp_arguments()}
     assert defaults == DEFAULT_OPTIONS.ramp_arguments()
+
+
+def test_a_strategy_that_does_not_answer_says_why(monkeypatch):
+    """The continuation's ValueError (no Hopf point) and the ramp's missing start speed are
+    reasons in the result, not a bare null that reads like 'stable'."""
+    wagon = presets.load("indian-freight-empty")
+
+    def no_hopf(*_args, **_kwargs):
+        raise ValueError("no Hopf point below 100 m/s: no hunting branch to follow")
+
+    monkeypatch.setattr(CRITICAL_SPEED, "bifurcation_diagram", no_hopf)
+    result = nonlinear.critical_speed(wagon)
+    assert result.critical_speed is None
+    assert result.declined == {"hopf-continuation": "no Hopf point below 100 m/s: no "
+                                                    "hunting branch to follow"}
+    monkeypatch.setattr(CRITICAL_SPEED, "linear_critical_speed",
+                        lambda spec: nonlinear.LinearStability(None, None, [], [], []))
+    ramp = nonlinear.critical_speed(wagon, method="ramp")
+    assert ramp.critical_speed is None and "no speed to start" in ramp.declined["ramp"]
+    assert ramp.model_dump(mode="json")["declined"] == ramp.declined
