@@ -225,6 +225,8 @@ def _print_branch(result: NonlinearCriticalSpeed, units: Units) -> None:
                     if result.linear_critical_speed
                     else f"stable to {quantity(SpeedGrid().maximum, 'm/s', units, '.0f')}")
     echo(f"nonlinear critical speed {nonlinear_speed} (linear {linear_speed}); {result.method}")
+    for strategy, why in result.declined.items():
+        echo(f"{strategy} did not answer: {why}")
     other = result.coexisting
     if result.hunting_kind is not None:
         echo(f"{result.hunting_kind} hunting")

@@ -7,7 +7,8 @@ from typing import Literal
 from pydantic import BaseModel, Field
 
 ModelName = Literal["truck6", "vehicle15", "wagon42", "freight25", "loco17", "loco21"]
-"""Every linear model ``stability.analyze`` can run (the families in ``stability.families``)."""
+"""Every linear model ``stability.analyze`` can run: those of ``solver.families`` (spelled out
+for the schema; tests/spec/test_families.py checks that they match)."""
 
 
 class CrossingResult(BaseModel):

@@ -90,3 +90,18 @@ def test_a_strategy_that_does_not_answer_says_why(monkeypatch):
     ramp = nonlinear.critical_speed(wagon, method="ramp")
     assert ramp.critical_speed is None and "no speed to start" in ramp.declined["ramp"]
     assert ramp.model_dump(mode="json")["declined"] == ramp.declined
+
+
+def test_the_command_line_prints_why_a_strategy_did_not_answer(monkeypatch):
+    from typer.testing import CliRunner
+
+    from app.cli import cli
+
+    found = nonlinear.NonlinearCriticalSpeed(
+        critical_speed=None, linear_critical_speed=None, method="continuation",
+        declined={"hopf-continuation": "no Hopf point below 100 m/s"})
+    monkeypatch.setattr(nonlinear, "critical_speed", lambda spec, method: found)
+    result = CliRunner().invoke(cli, ["hunting", "indian-freight-empty", "--critical-speed"],
+                                env={"COLUMNS": "250"})
+    assert result.exit_code == 0, result.output
+    assert "hopf-continuation did not answer: no Hopf point below 100 m/s" in result.output
