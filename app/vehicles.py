@@ -29,12 +29,17 @@ FAMILY_TAGS = frozenset(FAMILIES)
 """The ``kind`` values that tag the members of ``VehicleFamily`` (validation errors carry
 the tag after ``spec`` in their location)."""
 
+KIND_RULE = "kind must be one of " + ", ".join(
+    f"{f.kind} ({f.title}{', the default' if f.kind == families.DEFAULT_KIND else ''})"
+    for f in FAMILIES.values())
+"""The 422 message of an unknown ``kind``."""
+
 if TYPE_CHECKING:
     VehicleFamily = Vehicle
 else:
     VehicleFamily = Annotated[
         reduce(operator.or_, (Annotated[f.spec_class, Tag(f.kind)] for f in FAMILIES.values())),
-        Discriminator(_family),
+        Discriminator(_family, custom_error_type="kind", custom_error_message=KIND_RULE),
     ]
 """A whole-vehicle spec chosen by its ``kind``, so that a bad spec's errors are those of its
 own family only (tried in turn, every other family's errors followed the real one)."""

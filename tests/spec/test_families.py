@@ -36,6 +36,12 @@ def test_spec_class_and_the_http_union_are_the_registry():
         assert type(parsed) is f.spec_class
 
 
+def test_an_unknown_kind_is_refused_with_the_registry_s_kinds():
+    with pytest.raises(ValueError, match="kind must be one of generic-truck") as caught:
+        VehicleInput.model_validate({"spec": {"kind": "tram"}})
+    assert all(f"{kind} (" in str(caught.value) for kind in FAMILIES)
+
+
 def test_the_static_model_names_are_the_registry_s():
     """ModelName (a Literal for the schema) and the CLI's --model choices list exactly the
     registry's linear models."""
