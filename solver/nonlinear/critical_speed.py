@@ -52,6 +52,7 @@ from typing import Literal, cast
 
 import numpy as np
 
+from solver.families import require
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
 from solver.nonlinear.continuation import (
@@ -64,6 +65,7 @@ from solver.nonlinear.hunting_kind import HuntingKind
 from solver.nonlinear.limit_cycle import Oscillation
 from solver.nonlinear.linear_model import linear_critical_speed
 from solver.nonlinear.linearization import least_damped_mode, linearize
+from solver.nonlinear.options import DEFAULT_OPTIONS, NonlinearOptions
 from solver.nonlinear.result import BranchPoint, CoexistingHunting, NonlinearCriticalSpeed
 from solver.nonlinear.shooting import ShootingError
 from solver.nonlinear.simulation import SimulationResult, centred_state, simulate
@@ -115,11 +117,15 @@ def _point(run: SimulationResult, persistent: bool) -> BranchPoint:
 
 def critical_speed(
     spec: FreightWagonSpec,
-    method: Literal["continuation", "ramp"] = "continuation",
-    **ramp_options: float | None,
+    options: NonlinearOptions = DEFAULT_OPTIONS,
+    *,
+    method: Literal["continuation", "ramp"] | None = None,
 ) -> NonlinearCriticalSpeed:
-    """Nonlinear critical speed (m/s) of ``spec`` by ``method``; ``ramp_options`` are those
-    of :func:`ramp_critical_speed` (used by the ramp, and by the continuation's fallback).
+    """Nonlinear critical speed (m/s) of ``spec`` with ``options`` (the
+    :class:`NonlinearOptions` the service stores; ``method`` replaces its
+    ``nonlinear_method``): the ramp's options are those of :func:`ramp_critical_speed`
+    (used by the ramp, and by the continuation's fallback). A spec of a family without
+    nonlinear hunting is ``solver.families.UnsupportedAnalysis``.
 
     When the continuation from the Hopf point ends without reaching a stable orbit
     (``bifurcation.stopped`` says why: e.g. at K_PX ≥ 1e7 N/m the symmetric branch zig-zags
@@ -139,32 +145,40 @@ def critical_speed(
     the fold, that attractor outlives the orbits followed and sets the critical speed
     (``method="tracking"``, ``fold_speed`` still the fold). From the ramp's cycles, the
     stretches and the tracking below them already start at its lowest cycles."""
-    # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
-    if method == "ramp":
-        return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
-    if method != "continuation":
+    require(spec, "nonlinear-hunting")
+    chosen = method or options.nonlinear_method
+    ramp_options = options.ramp_arguments()
+    if chosen == "ramp":
+        return ramp_critical_speed(spec, **ramp_options)
+    if chosen != "continuation":
         raise ValueError("method must be 'continuation' or 'ramp'")
     try:
         diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, stability="folds")
-    except ValueError:
+    except ValueError as exc:  # no Hopf point to start from, or its first orbit failed
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=None,
-                                      method="continuation")
+                                      method="continuation",
+                                      declined={"hopf-continuation": str(exc)})
     seeds: list[Attractor] = []
-    ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
+    ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)
     hopf_fold = NonlinearCriticalSpeed(
         critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
         branch=ramp.branch, method="continuation", fold_speed=diagram.fold_speed,
         bifurcation=diagram) if diagram.stopped.startswith(CRITICAL_SPEED_FOUND) else None
+    declined = {} if hopf_fold else {
+        "hopf-continuation": f"the branch from the Hopf point found no stable orbit: "
+                             f"{diagram.stopped}"}
     kind = ramp.hunting_kind
     if kind is None:  # the ramp found no cycle, so there is nothing to follow below
-        return hopf_fold or ramp.model_copy(update={"fold_speed": diagram.fold_speed,
-                                                    "bifurcation": diagram})
+        return hopf_fold or ramp.model_copy(update={
+            "fold_speed": diagram.fold_speed, "bifurcation": diagram,
+            "declined": {**declined, **ramp.declined}})
     seeds.sort(key=lambda seed: seed.speed)
     result = (_lowest_hunting(spec, hopf_fold, seeds, kind) if hopf_fold
               else _from_ramp(spec, diagram, ramp, seeds, kind))
     coexisting = (None if result.critical_speed is None
                   else coexisting_hunting(spec, result.critical_speed, OTHER_KIND[kind]))
-    return result.model_copy(update={"hunting_kind": kind, "coexisting": coexisting})
+    return result.model_copy(update={"hunting_kind": kind, "coexisting": coexisting,
+                                     "declined": {**declined, **result.declined}})
 
 
 OTHER_KIND: dict[HuntingKind, HuntingKind] = {"truck": "body", "body": "truck"}
@@ -404,12 +418,12 @@ def _add_seed(seeds: list[Attractor], run: SimulationResult, kind: HuntingKind) 
 
 def ramp_critical_speed(
     spec: FreightWagonSpec,
-    speed_start: float | None = None,
-    speed_step: float = 2.5,
-    tolerance: float = 0.25,
-    duration: float = 8.0,
-    settle: float = 16.0,
-    speed_min: float = 5.0,
+    speed_start: float | None = DEFAULT_OPTIONS.speed_start,
+    speed_step: float = DEFAULT_OPTIONS.speed_step,
+    tolerance: float = DEFAULT_OPTIONS.tolerance,
+    duration: float = DEFAULT_OPTIONS.duration,
+    settle: float = DEFAULT_OPTIONS.settle,
+    speed_min: float = DEFAULT_OPTIONS.speed_min,
     seeds: list[Attractor] | None = None,
     start: Attractor | None = None,
     kind: HuntingKind | None = None,
@@ -435,7 +449,10 @@ def ramp_critical_speed(
     linear = linear_critical_speed(spec).critical_speed
     top = start.speed if start else speed_start or (1.15 * linear if linear else None)
     if top is None:
-        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear)
+        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
+                                      declined={"ramp": "linearly stable over the scan and "
+                                                        "no speed_start: no speed to start "
+                                                        "the ramp-down from"})
     first = (simulate(spec, top, duration, initial_state=start.state, initial_mode=start.mode,
                       window=0.5 * duration) if start
              else settle_on_limit_cycle(spec, top, duration, settle)[0])
@@ -450,8 +467,11 @@ def ramp_critical_speed(
     started = first.hunting_kind == followed if start else _cycle(first).persistent
     branch = [_point(first, started)]
     if not started or followed is None:
-        return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
-                                      branch=branch)
+        why = ("climbs the flange" if first.climbed else
+               f"is not on a persisting {(followed or '') + ' ' if start else ''}hunting cycle")
+        return NonlinearCriticalSpeed(
+            critical_speed=None, linear_critical_speed=linear, branch=branch,
+            declined={"ramp": f"the run at the start speed {top:.3f} m/s {why}"})
     _add_seed(seeds, first, followed)
     last = first
 

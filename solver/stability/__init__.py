@@ -1,6 +1,6 @@
 """Linear hunting stability (MIT report Chapter 3, App. C, D, E; Garg & Dukkipati ch. 7).
 
-``analyze(spec, model=...)`` scans the least-damped mode over speed, reports every
+``analyze(spec, options)`` scans the least-damped mode over speed, reports every
 zero-damping crossing and follows every mode branch by name (``tracking``);
 ``critical_speeds(specs)`` is the batched path for studies;
 ``solve_for_critical_speed`` is the inverse design of Table 5.1.
@@ -13,10 +13,7 @@ from typing import Literal, overload
 import numpy as np
 
 from solver.mechanics.system import LinearModel
-from solver.spec import SpecModel, VehicleSpec
-from solver.spec.locomotive import LocomotiveSpec
-from solver.spec.three_piece import ThreePieceFreightCarSpec
-from solver.stability import freight25, locomotive, truck6, vehicle15
+from solver.spec import SpecModel
 from solver.stability.critical_speed import (
     BATCH_GRID,
     SpeedGrid,
@@ -24,8 +21,8 @@ from solver.stability.critical_speed import (
     first_crossings,
     scan,
 )
-from solver.stability.families import LinearFamily, family_of, register, resolve_model
 from solver.stability.families import build as _build
+from solver.stability.families import family_of, resolve_model
 from solver.stability.inverse import solve_for_critical_speed
 from solver.stability.modal import modes
 from solver.stability.options import Options
@@ -36,7 +33,6 @@ from solver.stability.wheelrail import DEFAULT_ASSUMPTIONS, Assumptions
 __all__ = [
     "Assumptions",
     "InverseDesignResult",
-    "LinearFamily",
     "ModelName",
     "Options",
     "SpeedGrid",
@@ -45,50 +41,38 @@ __all__ = [
     "build_model",
     "critical_speeds",
     "family_of",
-    "register",
     "resolve_model",
     "solve_for_critical_speed",
 ]
 
-register(LinearFamily(
-    VehicleSpec,
-    {"truck6": truck6.model, "vehicle15": lambda spec, _truck, a: vehicle15.model(spec, a)},
-    default_model="truck6",
-))
-register(LinearFamily(
-    ThreePieceFreightCarSpec, {"freight25": lambda spec, _truck, a: freight25.model(spec, a)},
-    default_model="freight25",
-))
-LOCOMOTIVE_MODELS = {"loco17": 2, "loco21": 3}
-"""Locomotive model name -> axles per truck it represents."""
-register(LinearFamily(
-    LocomotiveSpec,
-    {name: (lambda spec, _truck, a: locomotive.model(spec, a)) for name in LOCOMOTIVE_MODELS},
-    default_model=lambda spec: "loco17" if spec.axles_per_truck == 2 else "loco21",
-    fits=lambda spec, name: None if LOCOMOTIVE_MODELS[name] == spec.axles_per_truck else (
-        f"model {name!r} has {LOCOMOTIVE_MODELS[name]}-axle trucks; the spec has "
-        f"axles_per_truck {spec.axles_per_truck}"),
-))
-
+DEFAULT_OPTIONS = Options()
+"""The defaults of ``analyze`` (those of :class:`Options`)."""
 
 def build_model(spec: SpecModel, model: str | None = None, truck: str = "front",
                 assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> LinearModel:
     """The linear model of ``spec``: ``model`` of its family, or the family's default
-    (generic-truck vehicle: the 6-DOF front/rear truck or the 15-DOF vehicle; three-piece
-    freight car: freight25; locomotive: loco17 or loco21 by its axles per truck; freight
-    wagon: the linearisation of its nonlinear model, registered by ``solver.nonlinear``)."""
+    (``solver.families``: e.g. the 6-DOF front/rear truck or the 15-DOF vehicle of a
+    generic-truck vehicle, the wagon's linearisation of its nonlinear model)."""
     return _build(spec, model, truck, assumptions)
 
 
-def analyze(spec: SpecModel, model: str | None = None, truck: str = "front",
-            grid: SpeedGrid = SpeedGrid(),
+def analyze(spec: SpecModel, options: Options | None = None, *, model: str | None = None,
+            truck: str | None = None, grid: SpeedGrid | None = None,
             assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> StabilityResult:
     """Eigenvalues vs speed, every zero-damping crossing, and the modes at the critical speed.
 
-    The modes are given at the critical speed, or at ``grid.maximum`` when the spec is
-    stable over the whole range.
+    ``options`` is the :class:`Options` (LinearOptions) the service stores; a script may
+    instead name ``model``, ``truck`` and ``grid``, each defaulting to that of
+    ``Options()``. The modes are given at the critical speed, or at ``grid.maximum`` when
+    the spec is stable over the whole range. A family without linear stability, or a model
+    of another family, is a ValueError naming both (``solver.families``).
     """
-    model = resolve_model(spec, model)
+    if options is not None and (model, truck, grid) != (None, None, None):
+        raise TypeError("give analyze() either options or model/truck/grid, not both")
+    chosen = options or DEFAULT_OPTIONS
+    model = resolve_model(spec, model or chosen.model)
+    truck = truck or chosen.truck
+    grid = grid or chosen.grid()
     system = build_model(spec, model, truck, assumptions)
     values, vectors = np.linalg.eig(system.state_matrices(grid.speeds()))
     result = scan(system, grid, values)
