@@ -15,10 +15,10 @@ import numpy as np
 from solver import presets
 from solver.assembly import mit
 from solver.mechanics.system import LinearSystem
-from solver.stability import truck6
 from solver.stability.critical_speed import SpeedGrid, scan
 from solver.stability.modal import modes
 from solver.stability.tracking import track
+from tests.reference import truck6
 
 REPEAT = 40
 

@@ -94,15 +94,15 @@ class Family:
 
 
 def _truck6(spec: Any, truck: Any, assumptions: Assumptions) -> LinearModel:
-    from solver.stability import truck6
+    from solver.assembly import mit
 
-    return truck6.model(spec, truck, assumptions)
+    return mit.truck6(spec, truck, assumptions).linear_system()
 
 
 def _vehicle15(spec: Any, _truck: Any, assumptions: Assumptions) -> LinearModel:
-    from solver.stability import vehicle15
+    from solver.assembly import mit
 
-    return vehicle15.model(spec, assumptions)
+    return mit.vehicle15(spec, assumptions).linear_system()
 
 
 def _wagon42(spec: Any, _truck: Any, _assumptions: Assumptions) -> LinearModel:
@@ -112,15 +112,15 @@ def _wagon42(spec: Any, _truck: Any, _assumptions: Assumptions) -> LinearModel:
 
 
 def _freight25(spec: Any, _truck: Any, assumptions: Assumptions) -> LinearModel:
-    from solver.stability import freight25
+    from solver.assembly import three_piece
 
-    return freight25.model(spec, assumptions)
+    return three_piece.freight_car(spec, assumptions).linear_system()
 
 
 def _locomotive(spec: Any, _truck: Any, assumptions: Assumptions) -> LinearModel:
-    from solver.stability import locomotive
+    from solver.assembly import locomotive
 
-    return locomotive.model(spec, assumptions)
+    return locomotive.locomotive(spec, assumptions).linear_system()
 
 
 LOCOMOTIVE_MODELS = {"loco17": 2, "loco21": 3}

@@ -1,7 +1,7 @@
 """Spec of a road locomotive on two two- or three-axle trucks (Garg & Dukkipati Sec. 7.4).
 
 Models ``loco17`` (two-axle trucks) and ``loco21`` (three-axle trucks, middle axle at the
-truck centre), ``solver.stability.locomotive``. Element counts follow the MIT vehicle:
+truck centre), ``solver.assembly.locomotive``. Element counts follow the MIT vehicle:
 primary per axlebox (two per wheelset), secondary lateral and vertical per side (two per
 truck), secondary yaw per truck. The traction motors are not separate bodies: their share
 of mass and yaw inertia is lumped into ``wheelset.mass`` and ``wheelset.yaw_inertia`` (the

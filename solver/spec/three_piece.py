@@ -1,6 +1,6 @@
 """Spec of a North American freight car on three-piece trucks (Garg & Dukkipati Sec. 7.3).
 
-Eleven bodies, 25 degrees of freedom (``solver.stability.freight25``): carbody with lading,
+Eleven bodies, 25 degrees of freedom (``solver.assembly.three_piece``): carbody with lading,
 two bolsters, four side frames, four wheelsets. Element counts: primary (adapter) elements
 per axlebox (two per wheelset), spring-nest elements per side (two per truck), warp,
 centre-plate yaw and side bearers per truck (side bearers per side). Friction snubbers and

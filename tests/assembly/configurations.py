@@ -12,8 +12,8 @@ import numpy as np
 from solver import presets
 from solver.assembly import VehicleModel, locomotive, mit, three_piece
 from solver.mechanics.system import LinearSystem
-from solver.stability import freight25, truck6, vehicle15
-from solver.stability import locomotive as loco
+from tests.reference import freight25, truck6, vehicle15
+from tests.reference import locomotive as loco
 
 
 @dataclass(frozen=True)

@@ -12,11 +12,12 @@ from solver import presets, stability
 from solver.mechanics.assembly import WheelsetForceBlocks
 from solver.mechanics.system import LinearSystem
 from solver.nonlinear import linear_critical_speed
-from solver.stability import build_model, freight25, locomotive, vehicle15
+from solver.stability import build_model
 from solver.stability.critical_speed import SpeedGrid, scan
 from solver.stability.modal import damping_ratios, eigenvalues, least_damped
 from solver.stability.wheelrail import Assumptions, wheelset_force_blocks
 from solver.units import from_si, to_si
+from tests.reference import freight25, locomotive, vehicle15
 from tests.stability.chapter7_reductions import (
     RIGID,
     locomotive_from_mit,

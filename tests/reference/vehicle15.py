@@ -1,5 +1,8 @@
 """15-DOF vehicle: two generic trucks and the carbody (MIT report App. E, with App. D terms).
 
+Frozen reference (issue 25): the hand-derived model as it stood before the assembled model
+(``solver.assembly``) replaced it; ``tests/assembly`` checks that the assembly reproduces it.
+
 Degrees of freedom (Table E.1): lateral and yaw of the four wheelsets and the two truck
 frames, and carbody lateral, yaw and roll. Each truck rolls with the mean roll of its two
 wheelsets, φT = σ(y1 + y2)/(2a) (App. C.1 assumption), which couples the primary and

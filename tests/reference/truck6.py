@@ -1,5 +1,8 @@
 """6-DOF truck on an inertial carbody (MIT report App. C with the linkage terms of App. D).
 
+Frozen reference (issue 25): the hand-derived model as it stood before the assembled model
+(``solver.assembly``) replaced it; ``tests/assembly`` checks that the assembly reproduces it.
+
 Degrees of freedom (App. C.1): lateral and yaw of the leading wheelset, the trailing
 wheelset and the truck frame. The carbody is a constant-speed reference, so carbody
 displacements in the secondary suspension and the steering laws are zero, and the truck

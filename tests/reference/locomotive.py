@@ -1,5 +1,8 @@
 """17- and 21-DOF locomotive (Garg & Dukkipati Sec. 7.4, Tables 7.2, 7.3, eqs. 7.37-7.65).
 
+Frozen reference (issue 25): the hand-derived model as it stood before the assembled model
+(``solver.assembly``) replaced it; ``tests/assembly`` checks that the assembly reproduces it.
+
 Coordinates: lateral and yaw of every wheelset (y_i, ψ_i), lateral, roll and yaw of both
 trucks (y_tj, φ_tj, ψ_tj) and of the carbody (y_c, φ_c, ψ_c); 4·2 + 9 = 17 for two-axle
 trucks (``loco17``), 6·2 + 9 = 21 for three-axle trucks (``loco21``, middle axle at the truck

@@ -1,5 +1,8 @@
 """25-DOF freight car on three-piece trucks (Garg & Dukkipati Sec. 7.3, eqs. 7.4-7.17).
 
+Frozen reference (issue 25): the hand-derived model as it stood before the assembled model
+(``solver.assembly``) replaced it; ``tests/assembly`` checks that the assembly reproduces it.
+
 Coordinates in the book's order (7.12-7.17, as far as legible): wheelset lateral y_w1-4,
 side-frame lateral y_s1-4, bolster lateral y_b1-2, carbody lateral y_c, side-frame
 longitudinal x_s1-4, wheelset yaw ψ_w1-4, bolster yaw ψ_b1-2, bolster roll φ_b1-2, carbody
