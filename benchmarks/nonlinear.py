@@ -31,9 +31,14 @@ took a share of the two cores from the workers (jobs ran ≈1.4× slower)."""
 
 def service_sweep() -> list[dict]:
     """The first two K_px values of examples/kanoje-fig-1b.json (5 K_py × 2 K_px = 10 nonlinear
-    critical speeds), submit to done, with one and with two worker processes (SQLite)."""
+    critical speeds) by the ramp-down, submit to done, with one and with two worker processes
+    (SQLite). It measures the queue's scaling over long CPU-bound jobs of unequal length, as
+    in issue 6; the default continuation's points (≈20 s to minutes each: tracking below the
+    fold, the other kind's probe) took 7.5 min for 5 points on one worker, and their own cost
+    is measured by benchmarks/continuation.py."""
     body = json.loads((EXAMPLES / "kanoje-fig-1b.json").read_text())
     body["axes"][1]["values"] = body["axes"][1]["values"][:2]
+    body["options"]["stability"]["nonlinear_method"] = "ramp"
     rows, elapsed = [], {}
     for workers in (1, 2):
         with tempfile.TemporaryDirectory(prefix="raildyn-bench-") as tmp:
@@ -42,7 +47,8 @@ def service_sweep() -> list[dict]:
                 _wait(lambda url=url, workers=workers:
                       httpx.get(f"{url}/ready").json().get("workers") == workers, 60)
                 elapsed[workers], progress = _study(url, body, POLL_S)
-        rows.append({"case": f"10-point nonlinear critical-speed sweep, {workers} worker(s)",
+        rows.append({"case": f"10-point nonlinear critical-speed sweep (ramp-down), "
+                             f"{workers} worker(s)",
                      "median_s": elapsed[workers], "target_s": None, **progress})
     rows[-1]["speedup_vs_1_worker"] = elapsed[1] / elapsed[2]
     return rows
