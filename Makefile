@@ -2,34 +2,59 @@
 VENV   ?= .venv
 PYTHON ?= python3
 PY     := $(VENV)/bin/python
+PORT   ?= 8000
+PIPLOG := $(VENV)/pip.log
 
-.PHONY: setup serve lint test test-fast bench
+.PHONY: setup warmup serve lint test test-fast bench clean
 
 setup: $(VENV)/.installed
 
+# pip's output goes to $(PIPLOG) (its tail is shown if it fails), so that serve's URL line is
+# not buried under it. The numba kernels compile later: in the background under `make serve`,
+# beside ruff and mypy under `make test`, or by `make warmup`.
 $(VENV)/.installed: pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[test]'
-	$(PY) -m solver.warmup
-	touch $@
+	@echo "setup: installing raildyn and its dependencies into $(VENV) (log: $(PIPLOG))"
+	@$(PYTHON) -m venv $(VENV)
+	@$(PY) -m pip install -q --upgrade pip > $(PIPLOG) 2>&1 || { tail -n 30 $(PIPLOG); exit 1; }
+	@$(PY) -m pip install -q -e '.[test]' >> $(PIPLOG) 2>&1 || { tail -n 30 $(PIPLOG); exit 1; }
+	@touch $@
+	@echo "setup: done"
 
+# Compile every numba kernel into its disk cache (__pycache__ beside the sources).
+warmup: setup
+	$(PY) -m solver.warmup
+
+# The API answers at once; the kernels compile in a background process (one line per family).
 serve: setup
-	$(VENV)/bin/raildyn serve
+	@$(VENV)/bin/raildyn serve --port $(PORT)
 
 # Lint and type policy (pyproject.toml: [tool.ruff], [tool.mypy]); part of `make test`.
 lint: setup
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/mypy solver app
 
-# Both use every core (pytest-xdist); --dist loadfile keeps a test file on one worker, so the
-# module-scoped live servers start once per file.
-test: setup lint
+# The warm-up compiles the kernels once on one core while ruff and mypy run on the other
+# (else both pytest workers compile the same kernels at once). pytest-xdist on every core;
+# --dist loadfile keeps a test file on one worker, so the module-scoped live servers start
+# once per file.
+test: setup
+	@$(PY) -m solver.warmup > $(VENV)/warmup.log 2>&1 & warm=$$!; \
+	$(MAKE) --no-print-directory lint; lint=$$?; \
+	wait $$warm || { cat $(VENV)/warmup.log; exit 1; }; \
+	tail -n 1 $(VENV)/warmup.log; test $$lint -eq 0
 	$(PY) -m pytest -q -n auto --dist loadfile --durations=15
 
 # The unmarked tests only (no slow, no postgres): the quick loop while editing.
 test-fast: setup
 	$(PY) -m pytest -q -n auto --dist loadfile -m "not slow and not postgres"
 
+# Every benchmark module in turn; a failing module is reported and the
+# others still run (exit status 1 at the end if any failed).
 bench: setup
 	$(PY) -m benchmarks
+
+# Build outputs and test/benchmark leftovers. numba's caches (__pycache__/*.nbi, *.nbc) are
+# removed too: the next run compiles the kernels again (`make warmup`). The venv stays.
+clean:
+	rm -rf build/ dist/ *.egg-info .pytest_cache .hypothesis .benchmarks
+	find . -path ./$(VENV) -prune -o -name __pycache__ -type d -prune -exec rm -rf {} +

@@ -81,7 +81,7 @@ def _up(url: str) -> bool:
 @contextmanager
 def _server(database_url: str, directory: Path, workers: int = 0) -> Iterator[str]:
     port = _port()
-    with _process("serve", "--port", str(port), "--workers", str(workers),
+    with _process("serve", "--port", str(port), "--workers", str(workers), "--no-warmup",
                   "--database-url", database_url, log=directory / "serve.log"):
         url = f"http://127.0.0.1:{port}"
         _wait(lambda: _up(url), 60)

@@ -1,16 +1,22 @@
-"""Compile every solver kernel into numba's disk cache: ``python -m solver.warmup``.
+"""Compile the solver's numba kernels into numba's disk cache: ``python -m solver.warmup``.
 
-``make setup`` runs it once after installing, so that the first analysis of a fresh
-checkout (a curving request, a nonlinear critical speed) does not wait for numba: compiling
-from an empty cache took 32 s for curving and 22 s for the wagon's integrator on the 2-core
-machine (2026-12-16). Each step below is the smallest call that reaches a family of
-kernels; the cache is keyed by ``solver.compiled_cache``, so after an edit the kernels that
-depend on it compile again on first use (or by running this again).
+``raildyn serve`` runs it in a background process while the API already answers, and
+``make test`` beside ruff and mypy, so that the first analysis of a fresh checkout (a
+curving request, a nonlinear critical speed) does not wait for numba: compiling from an
+empty cache took 39 s for curving and 42 s for the wagon on the 2-core machine
+(2026-12-24). A job that needs a kernel before it is in the cache compiles it itself.
+
+Each family below is the smallest call that reaches its kernels; it prints one line when
+it starts and one when it is done. ``python -m solver.warmup curving`` compiles one family.
+The cache is keyed by ``solver.compiled_cache``, so after an edit the kernels that depend
+on it compile again on first use (or by running this again).
 """
 
 from __future__ import annotations
 
+import sys
 import time
+from collections.abc import Callable
 
 import numpy as np
 
@@ -45,12 +51,28 @@ def _wagon() -> None:
     shooting.consistent_mode(x0, p, mode)
 
 
-def main() -> None:
-    for name, step in (("curving", _curving), ("nonlinear wagon", _wagon)):
+FAMILIES: dict[str, tuple[str, Callable[[], None]]] = {
+    "curving": ("curving (contact, tangents, truck Newton solve)", _curving),
+    "wagon": ("nonlinear wagon (integrator, shooting)", _wagon),
+}
+"""Kernel families by name: (what the line calls them, the call that compiles them)."""
+
+
+def main(names: list[str]) -> int:
+    unknown = [name for name in names if name not in FAMILIES]
+    if unknown:
+        print(f"unknown kernel families {unknown}; known: {sorted(FAMILIES)}", file=sys.stderr)
+        return 2
+    total = time.perf_counter()
+    for name in names or list(FAMILIES):
+        label, step = FAMILIES[name]
+        print(f"numba: compiling the {label} kernels", flush=True)
         start = time.perf_counter()
         step()
-        print(f"compiled {name} kernels in {time.perf_counter() - start:.1f} s")
+        print(f"numba: {name} kernels ready in {time.perf_counter() - start:.1f} s", flush=True)
+    print(f"numba: warm-up done in {time.perf_counter() - total:.1f} s", flush=True)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main(sys.argv[1:]))

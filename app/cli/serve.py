@@ -5,8 +5,11 @@ from __future__ import annotations
 import ipaddress
 import logging
 import signal
+import socket
+import subprocess
 import sys
 import threading
+import time
 from typing import TYPE_CHECKING
 
 import typer
@@ -35,6 +38,12 @@ def serve(
         help="Listen on a non-loopback address without RAILDYN_API_TOKEN (anyone who can "
              "connect may submit work).",
     ),
+    warmup: bool = typer.Option(
+        True, "--warmup/--no-warmup",
+        help="With workers: compile the numba kernels into the disk cache in a background "
+             "process (python -m solver.warmup, a line per kernel family) while the API "
+             "already answers; a job that needs a kernel first compiles it itself.",
+    ),
 ) -> None:
     """Run the service: migrations, the HTTP API and local workers on one database."""
     import uvicorn
@@ -53,9 +62,12 @@ def serve(
                                   name="supervisor")
     if workers:
         supervisor.start()
-    typer.echo(f"raildyn API on http://{host}:{port} (dashboard: http://{host}:{port}/ui, "
-               f"docs: http://{host}:{port}/docs), "
-               f"{workers} workers, database {shown_url(settings.database_url)}")
+    typer.echo(f"raildyn serve: {workers} workers, database "
+               f"{shown_url(settings.database_url)}, docs http://{host}:{port}/docs")
+    url_line = f"raildyn API on http://{host}:{port}  (dashboard: http://{host}:{port}/ui)"
+    compiling = _warm_up(url_line) if warmup and workers else None
+    threading.Thread(target=_echo_when_listening, args=(host, port, url_line), daemon=True,
+                     name="url-line").start()
     # uvicorn re-raises the SIGTERM it caught once it has shut down; exiting through
     # SystemExit (not the default action) lets the workers be stopped below.
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
@@ -64,8 +76,45 @@ def serve(
                     access_log=False)  # app.api.access_log writes the structured one
     finally:
         stop.set()
+        if compiling is not None and compiling.poll() is None:
+            compiling.terminate()
+            compiling.wait()
         if workers:
             supervisor.join()
+
+
+def _echo_when_listening(host: str, port: int, url_line: str, timeout: float = 60.0) -> None:
+    """Print ``url_line`` once the API accepts connections (after uvicorn's start-up)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            with socket.create_connection((host, port), timeout=1.0):
+                typer.echo(url_line)
+                return
+        except OSError:
+            time.sleep(0.1)
+
+
+def _warm_up(url_line: str) -> subprocess.Popen[str]:
+    """``python -m solver.warmup`` in a background process of its own session (Ctrl-C stops
+    the server, which then ends it), its progress lines echoed; the URL line again when every
+    kernel is in numba's cache, so that it is the last line of the start-up."""
+    process = subprocess.Popen([sys.executable, "-m", "solver.warmup"], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, start_new_session=True)
+
+    def echo() -> None:
+        assert process.stdout is not None
+        for line in process.stdout:
+            typer.echo(f"raildyn serve: {line.rstrip()}")
+        status = process.wait()
+        if status == 0:
+            typer.echo(url_line)
+        elif status > 0:  # negative: ended by a signal at shutdown
+            typer.echo(f"raildyn serve: the numba warm-up failed (exit status {status}); "
+                       "jobs compile the kernels they need", err=True)
+
+    threading.Thread(target=echo, daemon=True, name="warmup").start()
+    return process
 
 
 def _is_loopback(host: str) -> bool:

@@ -78,7 +78,7 @@ class Server(Process):
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         super().__init__(["serve", "--port", str(self.port), "--workers", str(workers),
-                          "--database-url", database_url], log, env)
+                          "--no-warmup", "--database-url", database_url], log, env)
         self.client = httpx.Client(base_url=self.url, timeout=30.0)
         wait_until(self._healthy, 60, f"the API at {self.url} (log {log})")
 
