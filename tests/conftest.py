@@ -1,14 +1,27 @@
-"""Suite-wide hooks: the expected failures summarised one line each.
+"""Suite-wide hooks: the expected failures summarised one line each, and CPU times.
 
 ``addopts`` (pyproject.toml) asks for failures, errors and skips in pytest's short summary
 (``-rfEs``) but not for xfails, whose reasons are paragraphs (a known miss of a published
 figure with its explanation); this hook lists them instead, each cut to the terminal width.
 The full reason stays in the test (``pytest.mark.xfail(reason=...)``) and in ``-rx``.
+
+``--cpu-durations=N`` lists the N files, then the N tests, that took the most CPU time
+(setup, call and teardown, of the test process and of the child processes it waited for).
+On a machine that others share, wall-clock ``--durations`` grows with the load; CPU time
+stays what the test costs. A live server's CPU is counted at the teardown that stops it.
 """
 
 from __future__ import annotations
 
+import os
+from collections.abc import Generator
+
 import pytest
+
+MIN_WIDTH = 120
+"""Characters per line at least (CI's output has no terminal, whose width pytest takes as 80)."""
+CPU_KEY = "cpu_s"
+_cpu_by_test: dict[str, float] = {}
 
 
 def _fit(line: str, width: int) -> str:
@@ -17,15 +30,67 @@ def _fit(line: str, width: int) -> str:
     return line if len(line) <= width else line[: width - 1] + "…"
 
 
-MIN_WIDTH = 120
-"""Characters per line at least (CI's output has no terminal, whose width pytest takes as 80)."""
+def _cpu_seconds() -> float:
+    """User + system CPU time of this process and of its waited-for children, s."""
+    times = os.times()
+    return times.user + times.system + times.children_user + times.children_system
 
 
-def pytest_terminal_summary(terminalreporter: pytest.TerminalReporter) -> None:
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--cpu-durations", type=int, default=0, metavar="N",
+                     help="list the N files and the N tests that took the most CPU time")
+
+
+def _timed_phase(item: pytest.Item) -> Generator[None]:
+    start = _cpu_seconds()
+    yield
+    item.stash[_CPU] = item.stash.get(_CPU, 0.0) + _cpu_seconds() - start
+
+
+_CPU = pytest.StashKey[float]()
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_setup(item: pytest.Item) -> Generator[None]:
+    return (yield from _timed_phase(item))
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_call(item: pytest.Item) -> Generator[None]:
+    return (yield from _timed_phase(item))
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_teardown(item: pytest.Item) -> Generator[None]:
+    result = yield from _timed_phase(item)
+    item.user_properties.append((CPU_KEY, item.stash[_CPU]))  # xdist carries it over
+    return result
+
+
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
+    if report.when == "teardown":
+        for key, value in report.user_properties:
+            if key == CPU_KEY:
+                _cpu_by_test[report.nodeid] = value
+
+
+def pytest_terminal_summary(terminalreporter: pytest.TerminalReporter,
+                            config: pytest.Config) -> None:
+    width = max(terminalreporter._tw.fullwidth, MIN_WIDTH)
+    shown = config.getoption("cpu_durations")
+    if shown and _cpu_by_test:
+        by_file: dict[str, float] = {}
+        for nodeid, seconds in _cpu_by_test.items():
+            path = nodeid.split("::", 1)[0]
+            by_file[path] = by_file.get(path, 0.0) + seconds
+        terminalreporter.write_sep("=", f"largest CPU times (all tests "
+                                        f"{sum(_cpu_by_test.values()):.1f} s)")
+        for name, seconds in (sorted(by_file.items(), key=lambda kv: -kv[1])[:shown]
+                              + sorted(_cpu_by_test.items(), key=lambda kv: -kv[1])[:shown]):
+            terminalreporter.write_line(f"{seconds:8.2f}s {name}")
     xfailed = terminalreporter.stats.get("xfailed", [])
     if not xfailed:
         return
-    width = max(terminalreporter._tw.fullwidth, MIN_WIDTH)
     terminalreporter.write_sep("-", f"{len(xfailed)} xfailed (known misses, reasons in -rx)")
     for report in xfailed:
         name = report.nodeid.rsplit("/", 1)[-1]  # file::test[case], without the directories
