@@ -10,15 +10,21 @@ PIPLOG := $(VENV)/pip.log
 setup: $(VENV)/.installed
 
 # pip's output goes to $(PIPLOG) (its tail is shown if it fails), so that serve's URL line is
-# not buried under it. The numba kernels compile later: in the background under `make serve`,
-# beside ruff and mypy under `make test`, or by `make warmup`.
+# not buried under it. `make serve` installs the runtime dependencies only; the test tools
+# (pytest, playwright, ruff, mypy, ...) come with the first lint, test or test-fast. The
+# numba kernels compile later: in the background under `make serve`, beside ruff and mypy
+# under `make test`, or by `make warmup`.
 $(VENV)/.installed: pyproject.toml
 	@echo "setup: installing raildyn and its dependencies into $(VENV) (log: $(PIPLOG))"
 	@$(PYTHON) -m venv $(VENV)
-	@$(PY) -m pip install -q --upgrade pip > $(PIPLOG) 2>&1 || { tail -n 30 $(PIPLOG); exit 1; }
-	@$(PY) -m pip install -q -e '.[test]' >> $(PIPLOG) 2>&1 || { tail -n 30 $(PIPLOG); exit 1; }
+	@$(PY) -m pip install -q -e . > $(PIPLOG) 2>&1 || { tail -n 30 $(PIPLOG); exit 1; }
 	@touch $@
 	@echo "setup: done"
+
+$(VENV)/.test-installed: $(VENV)/.installed
+	@echo "setup: installing the test tools (log: $(PIPLOG))"
+	@$(PY) -m pip install -q -e '.[test]' >> $(PIPLOG) 2>&1 || { tail -n 30 $(PIPLOG); exit 1; }
+	@touch $@
 
 # Compile every numba kernel into its disk cache (__pycache__ beside the sources).
 warmup: setup
@@ -29,7 +35,7 @@ serve: setup
 	@$(VENV)/bin/raildyn serve --port $(PORT)
 
 # Lint and type policy (pyproject.toml: [tool.ruff], [tool.mypy]); part of `make test`.
-lint: setup
+lint: $(VENV)/.test-installed
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/mypy solver app
 
@@ -37,7 +43,7 @@ lint: setup
 # (else both pytest workers compile the same kernels at once). pytest-xdist on every core;
 # --dist loadfile keeps a test file on one worker, so the module-scoped live servers start
 # once per file.
-test: setup
+test: $(VENV)/.test-installed
 	@$(PY) -m solver.warmup > $(VENV)/warmup.log 2>&1 & warm=$$!; \
 	$(MAKE) --no-print-directory lint; lint=$$?; \
 	wait $$warm || { cat $(VENV)/warmup.log; exit 1; }; \
@@ -45,7 +51,7 @@ test: setup
 	$(PY) -m pytest -q -n auto --dist loadfile --durations=15
 
 # The unmarked tests only (no slow, no postgres): the quick loop while editing.
-test-fast: setup
+test-fast: $(VENV)/.test-installed
 	$(PY) -m pytest -q -n auto --dist loadfile -m "not slow and not postgres"
 
 # Every benchmark module in turn; a failing module is reported and the
