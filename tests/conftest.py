@@ -43,8 +43,10 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 
 def _timed_phase(item: pytest.Item) -> Generator[None]:
     start = _cpu_seconds()
-    yield
-    item.stash[_CPU] = item.stash.get(_CPU, 0.0) + _cpu_seconds() - start
+    try:
+        yield
+    finally:  # a failing (or xfailing) phase raises through the wrapper
+        item.stash[_CPU] = item.stash.get(_CPU, 0.0) + _cpu_seconds() - start
 
 
 _CPU = pytest.StashKey[float]()
@@ -62,9 +64,10 @@ def pytest_runtest_call(item: pytest.Item) -> Generator[None]:
 
 @pytest.hookimpl(wrapper=True)
 def pytest_runtest_teardown(item: pytest.Item) -> Generator[None]:
-    result = yield from _timed_phase(item)
-    item.user_properties.append((CPU_KEY, item.stash[_CPU]))  # xdist carries it over
-    return result
+    try:
+        return (yield from _timed_phase(item))
+    finally:
+        item.user_properties.append((CPU_KEY, item.stash[_CPU]))  # xdist carries it over
 
 
 def pytest_runtest_logreport(report: pytest.TestReport) -> None:

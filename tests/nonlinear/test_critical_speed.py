@@ -15,10 +15,21 @@ from solver.nonlinear import LinearStability, critical_speed, linear_critical_sp
 from solver.nonlinear.continuation import Attractor
 from solver.nonlinear.result import BranchPoint, NonlinearCriticalSpeed
 
+_RAMPS: dict[str, NonlinearCriticalSpeed] = {}
+"""The ramp-down's results by spec (its JSON), so that a spec that several tests compare is
+run once per worker: the preset (trends, the flange-cycle test) and K_PY 1e6 N/m."""
+
+
+def _ramp(spec, **overrides) -> NonlinearCriticalSpeed:
+    changed = spec.with_overrides(overrides) if overrides else spec
+    key = changed.model_dump_json()
+    if key not in _RAMPS:
+        _RAMPS[key] = critical_speed(changed, method="ramp")
+    return _RAMPS[key]
+
 
 def _nonlinear(spec, **overrides):
-    changed = spec.with_overrides(overrides) if overrides else spec
-    return critical_speed(changed, method="ramp").critical_speed
+    return _ramp(spec, **overrides).critical_speed
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +48,7 @@ def test_linear_critical_speed_exists(wagon):
 def test_flange_cycle_persists_below_the_hopf_point(wagon):
     """Subcritical hunting: the flange-contact cycle outlives the linear critical speed. The
     paper's optimum (K_PX 3.6e6, K_PY 3.6e7 N/m, the preset) is stable at 35 m/s."""
-    result = critical_speed(wagon, method="ramp")
+    result = _ramp(wagon)
     assert 35.0 < result.critical_speed < result.linear_critical_speed - 2.0
     persistent = [b for b in result.branch if b.persistent]
     decaying = [b for b in result.branch if not b.persistent]
@@ -84,8 +95,7 @@ def test_critical_speed_never_exceeds_the_hopf_point(wagon):
     """At K_PY = 1e6 N/m the flange cycle folds above the Hopf point (18.9 m/s); between the
     two the motion falls onto a small cycle, so the critical speed is near the Hopf point
     (slightly below: there the small cycle decays slower than the criterion resolves)."""
-    result = critical_speed(wagon.with_overrides({"primary.lateral_stiffness": 1e6}),
-                            method="ramp")
+    result = _ramp(wagon, **{"primary.lateral_stiffness": 1e6})
     hopf = result.linear_critical_speed
     assert hopf - 1.0 < result.critical_speed < hopf + 0.25
 
