@@ -36,22 +36,22 @@ def _healthy(url: str) -> bool:
 
 
 def _first_serve(clone: Path) -> dict[str, float]:
-    """Seconds from ``make serve`` to each stage, in the fresh ``clone``."""
+    """Seconds from ``make serve`` to each stage reached within ``TIMEOUT_S``, in the fresh
+    ``clone``; raises if ``/health`` never answered (the target's own failure)."""
     port = _port()
     log = clone / "make-serve.log"
     env = {k: v for k, v in os.environ.items()  # as a new user: no outer venv or make
            if k not in ("PYTHONPATH", "VIRTUAL_ENV", "MAKEFLAGS", "MAKELEVEL", "MFLAGS")}
+    stages: dict[str, float] = {}
     with log.open("w") as out:
         start = time.perf_counter()
         make = subprocess.Popen(["make", "serve", f"PORT={port}"], cwd=clone, stdout=out,
                                 stderr=subprocess.STDOUT, env=env, start_new_session=True)
-        stages: dict[str, float] = {}
         try:
-            while len(stages) < 3:
+            while len(stages) < 3 and make.poll() is None:
                 elapsed = time.perf_counter() - start
-                if make.poll() is not None or elapsed > TIMEOUT_S:
-                    raise RuntimeError(f"make serve: stages {sorted(stages)} after "
-                                       f"{elapsed:.0f} s; log:\n{log.read_text()[-3000:]}")
+                if elapsed > TIMEOUT_S:
+                    break
                 text = log.read_text()
                 if SETUP_DONE in text:
                     stages.setdefault("setup", elapsed)
@@ -63,6 +63,9 @@ def _first_serve(clone: Path) -> dict[str, float]:
         finally:
             os.killpg(make.pid, signal.SIGTERM)  # make, raildyn serve, its workers
             make.wait(60)
+    if "health" not in stages:
+        raise RuntimeError(f"make serve: no /health answer (stages {sorted(stages)}); "
+                           f"log:\n{log.read_text()[-3000:]}")
     return stages
 
 
@@ -71,11 +74,10 @@ def run() -> list[dict]:
         clone = Path(tmp) / "raildyn"
         subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True)
         stages = _first_serve(clone)
-    return [
-        {"case": "fresh clone, make serve: venv + pip install (make setup)",
-         "median_s": stages["setup"], "target_s": None},
-        {"case": "fresh clone, make serve: first /health answer", "median_s": stages["health"],
-         "target_s": 60.0},
-        {"case": "fresh clone, make serve: every numba kernel compiled (background)",
-         "median_s": stages["warm"], "target_s": None},
-    ]
+    cases = [("setup", "fresh clone, make serve: venv + pip install (make setup)", None),
+             ("health", "fresh clone, make serve: first /health answer", 60.0),
+             ("warm", "fresh clone, make serve: every numba kernel compiled (background)",
+              None)]
+    return [{"case": case, "median_s": stages.get(stage), "target_s": target,
+             **({} if stage in stages else {"not_reached_within_s": TIMEOUT_S})}
+            for stage, case, target in cases]
