@@ -305,14 +305,19 @@ def test_analysis_and_study_plots_are_served(live_server):
 
 @pytest.mark.slow
 def test_nonlinear_critical_speed_of_the_freight_wagon_runs_as_a_job(live_server):
-    """Issues 6 and 16 through the service: method nonlinear (continuation by default), as an
-    analysis and as a study."""
+    """Issues 6 and 16 through the service: method nonlinear (continuation by default) as an
+    analysis; as a study, by the ramp-down (a few seconds, where a second continuation of
+    the same spec took as long as the first), its row checked against the same ramp-down
+    as an analysis."""
     client = live_server.client
     body = client.post("/analyses/stability", json={
         "preset": "indian-freight-empty", "options": {"method": "nonlinear"}}).json()
+    ramp = {"method": "nonlinear", "nonlinear_method": "ramp"}
+    ramp_analysis = client.post("/analyses/stability", json={
+        "preset": "indian-freight-empty", "options": ramp}).json()
     study = client.post("/studies", json={
         "kind": "stability", "base": {"preset": "indian-freight-empty"},
-        "options": {"stability": {"method": "nonlinear"}},
+        "options": {"stability": ramp},
         "axes": [{"field": "primary.lateral_damping", "values": ["3600 N*s/m"]}]}).json()
     done = wait_until(lambda: (b := client.get(f"/analyses/{body['id']}").json())["status"]
                       in ("succeeded", "failed") and b, 300, "the nonlinear analysis")
@@ -330,10 +335,16 @@ def test_nonlinear_critical_speed_of_the_freight_wagon_runs_as_a_job(live_server
     plot = client.get(listed["plots"][0]["url"], params={"units": "imperial"})
     assert plot.status_code == 200 and plot.content.startswith(b"\x89PNG")
     _problem(client.get(f"/analyses/{body['id']}/plots/damping.png"), 404)  # was a 500
+    ramp_done = wait_until(lambda: (b := client.get(f"/analyses/{ramp_analysis['id']}")
+                                    .json())["status"] in ("succeeded", "failed") and b,
+                           300, "the ramp-down analysis")
+    assert ramp_done["status"] == "succeeded", ramp_done["error"]
+    assert ramp_done["result"]["method"] == "ramp"
     finished = wait_until(lambda: (b := client.get(f"/studies/{study['id']}").json())["status"]
                           in ("succeeded", "failed") and b, 300, "the nonlinear study")
     (row,) = finished["results"]
-    assert row["critical_speed"] == pytest.approx(done["result"]["critical_speed"], rel=1e-6)
+    assert row["critical_speed"] == pytest.approx(ramp_done["result"]["critical_speed"],
+                                                  rel=1e-6)
     assert row["truck_hunting_speed"] == row["critical_speed"]
     assert row["body_hunting_speed"] is None
     header = client.get(f"/studies/{study['id']}/results.csv").text.splitlines()[0]
