@@ -4,9 +4,10 @@ on 2 cores.
 The committed tree (HEAD) is cloned into a temporary directory, so it has no venv and no
 numba cache, and ``make serve PORT=...`` runs there as a new user's would: the venv, pip's
 install of the package and its dependencies, the migrations, the API and the workers. The
-clock starts with the command; the rows are the time to the end of ``make setup``, to the
-first ``/health`` answer, and to the background warm-up's last line (every kernel in the
-cache). The server is stopped with SIGTERM (as Ctrl-C would) and the clone removed.
+clock starts with the command; the rows are the time to the end of ``make setup`` and to the
+first ``/health`` answer. The server is then stopped with SIGTERM (as Ctrl-C would) and the
+clone removed: the background warm-up's own time (≈ 80 s from an empty cache) is its last
+line, ``numba: warm-up done in ... s``, and is not waited for, to keep ``make bench`` short.
 """
 
 from __future__ import annotations
@@ -23,9 +24,8 @@ import httpx
 from benchmarks.service import ROOT, _port
 
 TIMEOUT_S = 600.0
-"""Longest wait for each stage before the benchmark gives up (it then raises)."""
+"""Longest wait for ``/health`` before the benchmark gives up (it then raises)."""
 SETUP_DONE = "setup: done"
-WARMED_UP = "numba: warm-up done"
 
 
 def _healthy(url: str) -> bool:
@@ -36,8 +36,8 @@ def _healthy(url: str) -> bool:
 
 
 def _first_serve(clone: Path) -> dict[str, float]:
-    """Seconds from ``make serve`` to each stage reached within ``TIMEOUT_S``, in the fresh
-    ``clone``; raises if ``/health`` never answered (the target's own failure)."""
+    """Seconds from ``make serve`` to the end of its setup and to the first ``/health``
+    answer, in the fresh ``clone``; raises if ``/health`` does not answer in ``TIMEOUT_S``."""
     port = _port()
     log = clone / "make-serve.log"
     env = {k: v for k, v in os.environ.items()  # as a new user: no outer venv or make
@@ -48,17 +48,15 @@ def _first_serve(clone: Path) -> dict[str, float]:
         make = subprocess.Popen(["make", "serve", f"PORT={port}"], cwd=clone, stdout=out,
                                 stderr=subprocess.STDOUT, env=env, start_new_session=True)
         try:
-            while len(stages) < 3 and make.poll() is None:
+            while "health" not in stages and make.poll() is None:
                 elapsed = time.perf_counter() - start
                 if elapsed > TIMEOUT_S:
                     break
                 text = log.read_text()
                 if SETUP_DONE in text:
                     stages.setdefault("setup", elapsed)
-                if "health" not in stages and _healthy(f"http://127.0.0.1:{port}"):
+                if _healthy(f"http://127.0.0.1:{port}"):
                     stages["health"] = elapsed
-                if WARMED_UP in text:
-                    stages.setdefault("warm", elapsed)
                 time.sleep(0.25)
         finally:
             os.killpg(make.pid, signal.SIGTERM)  # make, raildyn serve, its workers
@@ -74,10 +72,7 @@ def run() -> list[dict]:
         clone = Path(tmp) / "raildyn"
         subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True)
         stages = _first_serve(clone)
-    cases = [("setup", "fresh clone, make serve: venv + pip install (make setup)", None),
-             ("health", "fresh clone, make serve: first /health answer", 60.0),
-             ("warm", "fresh clone, make serve: every numba kernel compiled (background)",
-              None)]
-    return [{"case": case, "median_s": stages.get(stage), "target_s": target,
-             **({} if stage in stages else {"not_reached_within_s": TIMEOUT_S})}
-            for stage, case, target in cases]
+    return [{"case": "fresh clone, make serve: venv + pip install (make setup)",
+             "median_s": stages.get("setup"), "target_s": None},
+            {"case": "fresh clone, make serve: first /health answer",
+             "median_s": stages["health"], "target_s": 60.0}]
