@@ -52,3 +52,21 @@ def test_no_patch_where_the_region_does_not_touch(new_wheel):
     clearance (it lies on the region's edge): no ellipse is formed there."""
     displaced = patches(new_wheel, 0.2 * INCH, NOMINAL_LOAD)
     assert np.isnan(displaced.a[LEFT, FLANGE])
+
+
+def test_one_displacement_interpolates_as_np_interp():
+    """The one-bracket path (creep_forces asks one y at a time) gives np.interp's values to
+    the last bit, at nodes, between them, beyond the ends and where values are infinite."""
+    from solver.contact import tables
+    from solver.contact.patches import at_displacement, points_at
+
+    table = tables.pair_table("s1002", "uic60")
+    ys = np.concatenate([np.linspace(-0.016, 0.016, 97), table.y[::10]])
+    names = ("gap", "wheel_position", "contact_angle", "interior")
+    for y in ys:
+        one, many = points_at(table, y, names), points_at(table, np.array([y]), names)
+        for name in names:
+            np.testing.assert_array_equal(one[name], many[name][0])
+        np.testing.assert_array_equal(at_displacement(table, y, table.points.gap),
+                                      at_displacement(table, np.array([y]),
+                                                      table.points.gap)[0])

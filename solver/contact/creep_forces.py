@@ -1,0 +1,290 @@
+"""Creep forces of a wheelset at one position on tangent track, patch by patch.
+
+``creep_forces('s1002/uic60', y=5e-3, yaw=12e-3, normal_load=1e4, speed=2, friction=0.3,
+creep_law='fastsim')`` answers what a contact engineer checks (the Manchester contact
+benchmark's quantities, Shackleton & Iwnicki 2008): per wheel and contact region (tread,
+flange) the contact point, contact angle, Hertz semi-axes, creepages, normal force and the
+creep forces, and their sums on the wheelset in track axes.
+
+- Geometry: the rigid contact table of the pair (``solver.contact.geometry``) at ``y`` gives
+  the wheelset roll φ and, per region, the rolling radius r, the contact angle δ (wheelset
+  frame), the position along the axle and the clearance g above the wheel's contact,
+  interpolated linearly between the table's nodes (``NEAREST_NODE``).
+  The yaw ψ moves the patch round the wheel to the azimuth α where the wheel's normal is
+  perpendicular to the track (n_x = 0; the same condition as ``solver.curving.contact`` at
+  curvature 0), solved by Newton's method: n_x = -cos ψ cos δ sin α + sin ψ sin φ cos δ
+  cos α ± sin ψ cos φ sin δ (+ left wheel). The table's points are those of the unyawed
+  wheelset (the yaw's effect on where the wheel touches the rail, second order in ψ, is
+  not tabulated).
+- Loads: each wheel carries the vertical load Q (N) given; a region touches when its
+  clearance is smaller than the wheel's approach d and carries the Hertz load
+  N_i = K_i ((d - g_i) n_z,i)^{3/2} (the normal approach of an inclined patch), with
+  K_i from the Hertz ellipse at unit load (approach δ = p0 b K(e)/E*, b the minor semi-axis:
+  Johnson, Contact Mechanics, 1985, §4.2); d solves Σ N_i n_z,i = Q. The vertical parts of
+  the creep forces are not fed back into the load split.
+- Kinematics (per unit speed V, rigid wheelset, pitch rate Ω = (1 - ξ0) V/r0 with r0 the
+  mean rolling radius of the centred wheelset and ξ0 the ``longitudinal_creepage``, 0 for
+  pure rolling): slip of the wheel material at the patch
+  s = e_x + (Ω/V) e_a × P, creepages ξ = s·t1, η = s·t2 along t1 = e_x and t2 = n × t1, spin
+  φ_n = (Ω/V) e_a·n (1/m).
+- Forces: the creep law chosen (``solver.creep``) on the loaded ellipse; the force on the
+  wheel of a patch is N n + F_x t1 + F_s t2 and its moment M_n n.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import BaseModel, Field
+from scipy.special import ellipk
+
+from solver.contact.geometry import FLANGE, LEFT, RIGHT, TREAD, ContactTable
+from solver.contact.patches import ellipses, points_at
+from solver.contact.report import PairNames, pair_table
+from solver.creep import creep_law as law_named
+
+Array = NDArray[np.float64]
+SHEAR_MODULUS = 8.2e10
+"""Shear modulus of wheel and rail steel (Pa), the Manchester benchmark's 82 GPa."""
+POISSON = 0.28
+"""Poisson's ratio of the Manchester benchmark."""
+NEAREST_NODE = 0.5
+"""A region has a patch where it holds a genuine minimum at the table node nearer to y (its
+interpolated interior flag ≥ 0.5): within half a table step of a jump of the contact point
+its geometry is interpolated across the jump."""
+_SIDE_SIGN = np.array([[1.0, 1.0], [-1.0, -1.0]])
+_AZIMUTH_ITERATIONS = 6
+_APPROACH_ITERATIONS = 60
+_APPROACH_TOLERANCE = 1.0e-10
+"""Relative tolerance on the vertical load balance of a wheel in two-region contact."""
+
+
+class PatchForces(BaseModel):
+    """One contact patch of one wheel (SI; forces and moment on the wheel)."""
+
+    side: Literal["left", "right"]
+    region: Literal["tread", "flange"]
+    wheel_position: float = Field(description="Profile coordinate of the point on the wheel, m")
+    rail_position: float = Field(description="Profile coordinate of the point on the rail, m")
+    lateral_position: float = Field(
+        description="Track-frame lateral coordinate of the point, towards that wheel's field "
+                    "side from the track centre line, m")
+    longitudinal_position: float = Field(
+        description="Patch centre ahead of the wheelset centre (yaw's lead), m")
+    rolling_radius: float = Field(description="Rolling radius at the point, m")
+    contact_angle: float = Field(description="δ in the wheelset frame, rad")
+    contact_plane_angle: float = Field(
+        description="Inclination of the contact plane to the track plane (δ ± roll), rad")
+    semi_axis_longitudinal: float = Field(description="Hertz semi-axis a (rolling), m")
+    semi_axis_lateral: float = Field(description="Hertz semi-axis b (lateral), m")
+    longitudinal_creepage: float = Field(description="ξ, -")
+    lateral_creepage: float = Field(description="η in the contact plane, -")
+    spin_creepage: float = Field(description="φ about the normal, 1/m")
+    normal_force: float = Field(description="FN, N")
+    longitudinal_force: float = Field(description="FX along the rolling direction, N")
+    lateral_force: float = Field(description="FS lateral in the contact plane, N")
+    spin_moment: float = Field(description="MN about the normal, N·m")
+    force: list[float] = Field(description="Total patch force in track axes (x, y, z), N")
+
+
+class WheelForces(BaseModel):
+    """The sum over one wheel's patches in track axes (N)."""
+
+    side: Literal["left", "right"]
+    longitudinal: float = Field(description="X (forward), N")
+    lateral: float = Field(description="Y (towards the left rail), N")
+    vertical: float = Field(description="Z (up), N")
+    lateral_to_vertical: float = Field(description="Y/Q of the wheel (L/V), -")
+
+
+class WheelsetForces(BaseModel):
+    """Creep forces of a wheelset at one position (module docstring), SI."""
+
+    y: float = Field(description="Lateral displacement, m, positive towards the left rail")
+    yaw: float = Field(description="Yaw angle, rad, positive counter-clockwise from above")
+    roll: float = Field(description="Wheelset roll from the contact geometry, rad")
+    vertical_load: list[float] = Field(description="Vertical load of the left and right wheel, N")
+    speed: float = Field(description="Rolling speed, m/s")
+    friction: float = Field(description="Coefficient of friction, -")
+    creep_law: str
+    longitudinal_creepage: float = Field(description="Imposed ξ0 at the nominal radius, -")
+    patches: list[PatchForces]
+    wheels: list[WheelForces]
+    force: list[float] = Field(description="Sum on the wheelset in track axes (x, y, z), N")
+    moment: list[float] = Field(
+        description="Moment about the wheelset centre in track axes (x, y, z), N·m")
+
+
+@lru_cache(maxsize=16)
+def _pair(pair: str) -> ContactTable:
+    return pair_table(PairNames.parse(pair))
+
+
+def _unit(v: Array) -> Array:
+    result: Array = v / np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
+    return result
+
+
+def _cross(u: Array, v: Array) -> Array:
+    """u × v over the last axis (length 3), broadcast (cheaper than np.cross on 2×2×3)."""
+    return np.stack([u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1],
+                     u[..., 2] * v[..., 0] - u[..., 0] * v[..., 2],
+                     u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]], axis=-1)
+
+
+def centred_rolling_radius(table: ContactTable) -> float:
+    """Mean rolling radius of the two wheels' contacts at y = 0 (m): pure rolling's r0."""
+    centre = int(np.argmin(np.abs(table.y)))
+    return float(table.primary("rolling_radius")[centre].mean())
+
+
+def _kinematics(radius: Array, axial: Array, angle: Array, roll: float, yaw: float,
+                omega: float) -> dict[str, Array]:
+    """Point, normal, axes and creepages of the four patches (module docstring); inputs
+    (2, 2), vectors (2, 2, 3) in track axes."""
+    cy, sy, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(roll), math.sin(roll)
+    rot = np.array([[cy, -sy * cr, sy * sr], [sy, cy * cr, -cy * sr], [0.0, sr, cr]])
+    cd, sd = np.cos(angle), np.sin(angle)
+    p_coef, q_coef, r_coef = -cy * cd, sy * sr * cd, _SIDE_SIGN * sy * cr * sd
+    azimuth = np.zeros_like(angle)
+    for _ in range(_AZIMUTH_ITERATIONS):
+        f = p_coef * np.sin(azimuth) + q_coef * np.cos(azimuth) + r_coef
+        azimuth -= f / (p_coef * np.cos(azimuth) - q_coef * np.sin(azimuth))
+    sa, ca = np.sin(azimuth), np.cos(azimuth)
+    point = np.stack([radius * sa, axial, -radius * ca], axis=-1) @ rot.T
+    normal = np.stack([-cd * sa, -_SIDE_SIGN * sd, cd * ca], axis=-1) @ rot.T
+    axle = rot[:, 1]
+    slip = omega * _cross(np.broadcast_to(axle, point.shape), point)
+    slip[..., 0] += 1.0
+    t1 = _unit(np.array([1.0, 0.0, 0.0]) - normal[..., :1] * normal)
+    t2 = _cross(normal, t1)
+    return {"point": point, "normal": normal, "t1": t1, "t2": t2,
+            "xi": np.sum(slip * t1, axis=-1), "eta": np.sum(slip * t2, axis=-1),
+            "phi": omega * (normal @ axle)}
+
+
+def _unit_approach(a: Array, b: Array, youngs_modulus: float, poisson: float) -> Array:
+    """Hertz approach (m) of ellipses a, b found at unit load: δ = p0 b_min K(e) / E*."""
+    minor, major = np.minimum(a, b), np.maximum(a, b)
+    e_star = youngs_modulus / (2.0 * (1.0 - poisson ** 2))
+    p0 = 3.0 / (2.0 * np.pi * a * b)
+    result: Array = p0 * minor * ellipk(1.0 - (minor / major) ** 2) / e_star
+    return result
+
+
+def _wheel_loads(load: float, gap: Array, vertical: Array, unit_approach: Array) -> Array:
+    """Normal forces of one wheel's candidate regions (module docstring): ``gap`` (m),
+    ``vertical`` n_z and ``unit_approach`` (m at 1 N) per region, NaN/inf where none."""
+    candidate = np.isfinite(gap) & np.isfinite(unit_approach) & (vertical > 0)
+    forces = np.zeros(gap.shape)
+    if not np.any(candidate):
+        return forces
+    g, nz, d1 = gap[candidate], vertical[candidate], unit_approach[candidate]
+    primary = int(np.argmin(g))
+    if g.size == 1:
+        forces[candidate] = load / nz
+        return forces
+
+    def balance(d: float) -> tuple[float, float]:
+        pen = np.maximum((d - g) * nz, 0.0)
+        loads = (pen / d1) ** 1.5
+        return float(np.sum(loads * nz) - load), float(np.sum(1.5 * loads / np.where(
+            pen > 0, pen, 1.0) * nz * nz))
+
+    # the primary region alone would need this approach; sharing needs less
+    d = float(g[primary] + d1[primary] * (load / nz[primary]) ** (2.0 / 3.0) / nz[primary])
+    for _ in range(_APPROACH_ITERATIONS):  # Newton on a convex, rising balance: from above
+        residual, slope = balance(d)
+        if abs(residual) <= _APPROACH_TOLERANCE * load:
+            break
+        d -= residual / slope
+    pen = np.maximum((d - g) * nz, 0.0)
+    forces[candidate] = (pen / d1) ** 1.5
+    return forces
+
+
+def creep_forces(pair_or_table: str | ContactTable, *, y: float, yaw: float = 0.0,
+                 normal_load: float | tuple[float, float], speed: float, friction: float,
+                 creep_law: str = "fastsim", shear_modulus: float = SHEAR_MODULUS,
+                 poisson: float = POISSON, longitudinal_creepage: float = 0.0,
+                 law_options: dict[str, object] | None = None) -> WheelsetForces:
+    """Creep forces of a wheelset at lateral displacement ``y`` (m) and ``yaw`` (rad) on
+    the pair 'WHEEL/RAIL' (default layout) or a contact table (module docstring).
+
+    ``normal_load``: vertical load per wheel (N; one value or (left, right)); ``speed``
+    (m/s); ``friction`` μ; ``creep_law`` a name of ``solver.creep.CREEP_LAW_NAMES`` with
+    ``law_options``; ``longitudinal_creepage`` ξ0 of the wheelset (0: pure rolling).
+    """
+    table = _pair(pair_or_table) if isinstance(pair_or_table, str) else pair_or_table
+    if not table.y[0] <= y <= table.y[-1]:
+        raise ValueError(f"y = {y * 1e3:.3g} mm lies outside the contact table "
+                         f"[{table.y[0] * 1e3:.3g}, {table.y[-1] * 1e3:.3g}] mm")
+    loads_q = np.broadcast_to(np.asarray(normal_load, dtype=float), (2,))
+    if np.any(loads_q <= 0) or speed <= 0 or friction <= 0:
+        raise ValueError("normal_load, speed and friction must be positive")
+    law = law_named(creep_law, **(law_options or {}))
+    youngs = 2.0 * shear_modulus * (1.0 + poisson)
+    roll = float(np.interp(y, table.y, table.roll))
+    field = points_at(table, y, ("wheel_position", "rail_position", "lateral_position",
+                                 "rolling_radius", "contact_angle", "gap"))
+    unit_a, unit_b = ellipses(table, y, 1.0, youngs_modulus=youngs, poisson_ratio=poisson,
+                              least_interior=NEAREST_NODE)
+    present = np.isfinite(unit_a) & np.isfinite(field["gap"])
+    gap = np.where(present, field["gap"], np.inf)
+    gap = gap - np.min(gap, axis=1, keepdims=True)  # the wheel's contact: 0
+    axial = _SIDE_SIGN * (table.layout.wheel_offset + field["wheel_position"])  # along e_a
+    radius = np.where(np.isfinite(unit_a), field["rolling_radius"], table.layout.nominal_radius)
+    angle = np.where(np.isfinite(unit_a), field["contact_angle"], 0.0)
+    omega = (1.0 - longitudinal_creepage) / centred_rolling_radius(table)
+    kin = _kinematics(radius, np.where(np.isfinite(axial), axial, 0.0), angle, roll, yaw,
+                      omega)
+    approach = _unit_approach(unit_a, unit_b, youngs, poisson)
+    normal_force = np.stack([_wheel_loads(float(loads_q[s]), gap[s],
+                                          kin["normal"][s, :, 2], approach[s])
+                             for s in (LEFT, RIGHT)])
+    loaded = normal_force > 0
+    scale = np.cbrt(np.where(loaded, normal_force, 1.0))
+    a = np.where(loaded, unit_a * scale, 0.0)
+    b = np.where(loaded, unit_b * scale, 0.0)
+    fx, fs, mn = law(kin["xi"], kin["eta"], kin["phi"], normal_force, a, b, friction=friction,
+                     shear_modulus=shear_modulus, poisson=poisson, speed=speed)
+    force = (normal_force[..., None] * kin["normal"] + fx[..., None] * kin["t1"]
+             + fs[..., None] * kin["t2"])
+    moment = _cross(kin["point"], force) + mn[..., None] * kin["normal"]
+    rows = [_patch_row(s, r, field, kin, a, b, normal_force, fx, fs, mn, force)
+            for s in (LEFT, RIGHT) for r in (TREAD, FLANGE) if loaded[s, r]]
+    wheels = [WheelForces(side="left" if s == LEFT else "right",
+                          longitudinal=float(force[s, :, 0].sum()),
+                          lateral=float(force[s, :, 1].sum()),
+                          vertical=float(force[s, :, 2].sum()),
+                          lateral_to_vertical=float(force[s, :, 1].sum() / force[s, :, 2].sum()))
+              for s in (LEFT, RIGHT)]
+    return WheelsetForces(
+        y=y, yaw=yaw, roll=roll, vertical_load=loads_q.tolist(), speed=speed,
+        friction=friction, creep_law=creep_law, longitudinal_creepage=longitudinal_creepage,
+        patches=rows, wheels=wheels, force=force.sum(axis=(0, 1)).tolist(),
+        moment=moment.sum(axis=(0, 1)).tolist())
+
+
+def _patch_row(s: int, r: int, field: dict[str, Array], kin: dict[str, Array], a: Array,
+               b: Array, normal_force: Array, fx: Array, fs: Array, mn: Array,
+               force: Array) -> PatchForces:
+    n = kin["normal"][s, r]
+    return PatchForces(
+        side="left" if s == LEFT else "right", region="tread" if r == TREAD else "flange",
+        wheel_position=float(field["wheel_position"][s, r]),
+        rail_position=float(field["rail_position"][s, r]),
+        lateral_position=float(field["lateral_position"][s, r]),
+        longitudinal_position=float(kin["point"][s, r, 0]),
+        rolling_radius=float(field["rolling_radius"][s, r]),
+        contact_angle=float(field["contact_angle"][s, r]),
+        contact_plane_angle=float(math.atan2(-_SIDE_SIGN[s, r] * n[1], n[2])),
+        semi_axis_longitudinal=float(a[s, r]), semi_axis_lateral=float(b[s, r]),
+        longitudinal_creepage=float(kin["xi"][s, r]), lateral_creepage=float(kin["eta"][s, r]),
+        spin_creepage=float(kin["phi"][s, r]), normal_force=float(normal_force[s, r]),
+        longitudinal_force=float(fx[s, r]), lateral_force=float(fs[s, r]),
+        spin_moment=float(mn[s, r]), force=force[s, r].tolist())
