@@ -20,6 +20,7 @@ from fastapi import APIRouter, Query
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from app.api.problems import responses
+from app.contact.forces import ContactForcesReport, ForcesRequest, with_forces
 from app.errors import InvalidInput, NotFound
 from solver.contact import library
 from solver.contact.delta_r import checked_points, parse_delta_r_csv
@@ -121,6 +122,8 @@ class ContactRequest(BaseModel):
     wheel_diameter_difference: str | float = Field(
         default="0 mm", description="Left minus right wheel diameter")
     include_functions: bool = Field(default=False, description="Include the contact table")
+    forces: ForcesRequest | None = Field(
+        default=None, description="Also the creep forces at one position (profiles only)")
 
     @model_validator(mode="after")
     def _profiles_or_delta_r(self) -> ContactRequest:
@@ -130,6 +133,8 @@ class ContactRequest(BaseModel):
                 v is not None for v in (self.wheel, self.rail, self.wheel_right,
                                         self.rail_right)):
             raise ValueError("`delta_r` replaces the profiles; give one or the other")
+        if self.delta_r is not None and self.forces is not None:
+            raise ValueError("`forces` needs profiles, not `delta_r`")
         return self
 
 
@@ -160,14 +165,15 @@ def get_contact(
 
 
 @router.post("", responses=responses(400, 401, 413, 422))
-def post_contact(request: ContactRequest) -> ContactReport:
+def post_contact(request: ContactRequest) -> ContactForcesReport:
     """Contact report of the wheelset in the body (profiles by name, points or file text),
-    or the conicity part of it for a Δr table."""
+    or the conicity part of it for a Δr table; with `forces`, also the creep forces of the
+    wheelset at that position, patch by patch."""
     amplitudes = _amplitudes(request.amplitude)
     if request.delta_r is not None:
         y, delta_r = _delta_r(request.delta_r)
         try:
-            return delta_r_report(y, delta_r, amplitudes=amplitudes)
+            return with_forces(delta_r_report(y, delta_r, amplitudes=amplitudes), None, None)
         except ValueError as exc:
             raise InvalidInput([("body.amplitude", str(exc))]) from None
     names, profiles = {}, {}
@@ -185,10 +191,11 @@ def post_contact(request: ContactRequest) -> ContactReport:
     all_names = (names["wheel"], names["rail"], names.get("wheel_right", names["wheel"]),
                  names.get("rail_right", names["rail"]))
     try:
-        return table_report(table, all_names, amplitudes=amplitudes,
-                            include_functions=request.include_functions)
+        report = table_report(table, all_names, amplitudes=amplitudes,
+                              include_functions=request.include_functions)
     except ValueError as exc:
         raise InvalidInput([("body.amplitude", str(exc))]) from None
+    return with_forces(report, table, request.forces)
 
 
 def _check_gauge(gauge: float, field: str) -> None:

@@ -66,8 +66,8 @@ _APPROACH_TOLERANCE = 1.0e-10
 class PatchForces(BaseModel):
     """One contact patch of one wheel (SI; forces and moment on the wheel)."""
 
-    side: Literal["left", "right"]
-    region: Literal["tread", "flange"]
+    side: Literal["left", "right"] = Field(description="Wheel the patch is on")
+    region: Literal["tread", "flange"] = Field(description="Contact region of the wheel")
     wheel_position: float = Field(description="Profile coordinate of the point on the wheel, m")
     rail_position: float = Field(description="Profile coordinate of the point on the rail, m")
     lateral_position: float = Field(
@@ -94,7 +94,7 @@ class PatchForces(BaseModel):
 class WheelForces(BaseModel):
     """The sum over one wheel's patches in track axes (N)."""
 
-    side: Literal["left", "right"]
+    side: Literal["left", "right"] = Field(description="Wheel")
     longitudinal: float = Field(description="X (forward), N")
     lateral: float = Field(description="Y (towards the left rail), N")
     vertical: float = Field(description="Z (up), N")
@@ -110,10 +110,10 @@ class WheelsetForces(BaseModel):
     vertical_load: list[float] = Field(description="Vertical load of the left and right wheel, N")
     speed: float = Field(description="Rolling speed, m/s")
     friction: float = Field(description="Coefficient of friction, -")
-    creep_law: str
+    creep_law: str = Field(description="Creep law the forces were computed with")
     longitudinal_creepage: float = Field(description="Imposed ξ0 at the nominal radius, -")
-    patches: list[PatchForces]
-    wheels: list[WheelForces]
+    patches: list[PatchForces] = Field(description="Loaded patches, left wheel first")
+    wheels: list[WheelForces] = Field(description="Sums per wheel, left then right")
     force: list[float] = Field(description="Sum on the wheelset in track axes (x, y, z), N")
     moment: list[float] = Field(
         description="Moment about the wheelset centre in track axes (x, y, z), N·m")

@@ -95,3 +95,38 @@ def test_post_refuses_an_oversized_profile_text(client):
     response = client.post("/contact", json=body)
     assert response.status_code == 422
     assert response.json()["errors"][0]["field"].startswith("wheel")
+
+
+def test_post_with_forces_answers_the_patches_at_that_position(client):
+    """The forces block (issue 27): creep_forces of the pair at y = 5 mm, yaw 12 mrad."""
+    body = {"wheel": "s1002", "rail": "uic60", "amplitude": ["3 mm"],
+            "forces": {"y": "5 mm", "yaw": "12 mrad", "load": "10 kN", "speed": "2 m/s",
+                       "creep_law": "fastsim"}}
+    response = client.post("/contact", json=body)
+    assert response.status_code == 200, response.json()
+    forces = response.json()["forces"]
+    assert forces["y"] == pytest.approx(0.005) and forces["yaw"] == pytest.approx(0.012)
+    assert {p["side"] for p in forces["patches"]} == {"left", "right"}
+    for p in forces["patches"]:
+        assert p["normal_force"] > 0 and p["semi_axis_longitudinal"] > 0
+    assert client.post("/contact", json={"wheel": "s1002", "rail": "uic60"}).json()[
+        "forces"] is None
+
+
+@pytest.mark.parametrize("forces, field", [
+    pytest.param({"y": "50 mm"}, "body.forces.y", id="outside-table"),
+    pytest.param({"yaw": "0.5 rad"}, "body.forces.yaw", id="yaw-too-large"),
+    pytest.param({"load": "-1 kN"}, "body.forces.load", id="negative-load"),
+    pytest.param({"speed": "2 kg"}, "body.forces.speed", id="wrong-unit"),
+])
+def test_bad_forces_block_is_422_naming_the_field(client, forces, field):
+    response = client.post("/contact", json={"wheel": "s1002", "rail": "uic60",
+                                             "forces": forces})
+    assert response.status_code == 422
+    assert field in str(response.json())
+
+
+def test_forces_with_a_delta_r_table_is_422(client):
+    response = client.post("/contact", json={"delta_r": {"points": [[-1, -0.1], [1, 0.1]]},
+                                             "forces": {}})
+    assert response.status_code == 422
