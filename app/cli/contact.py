@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from app.cli.choices import Units
+from app.cli.contact_forces import CreepLaw, show_forces
 from app.cli.output import Column, echo, print_table, quantity, write_csv
 
 if TYPE_CHECKING:  # the commands import the solver lazily (start-up time); these are types
@@ -94,6 +95,17 @@ def contact(
         "--table-out", help="Write the pair's contact table (constraint functions, SI) to "
                             "this .csv or .json file, the format wheel_rail.geometry reads; "
                             "--y-max '15 mm' gives the grid curving uses")] = None,
+    forces: Annotated[bool, typer.Option(
+        "--forces", help="Print the creep forces at --y/--yaw patch by patch instead (--json, "
+                         "--csv write them)")] = False,
+    y: Annotated[str, typer.Option("--y", help="Lateral displacement for --forces")] = "0 mm",
+    yaw: Annotated[str, typer.Option("--yaw", help="Yaw angle for --forces")] = "0 mrad",
+    load: Annotated[str, typer.Option(help="Vertical load per wheel for --forces")] = "10 kN",
+    speed: Annotated[str, typer.Option(help="Rolling speed for --forces")] = "2 m/s",
+    friction: Annotated[float, typer.Option(help="Coefficient of friction for --forces")
+                        ] = 0.3,
+    creep_law: Annotated[CreepLaw, typer.Option(help="Creep law for --forces")
+                         ] = CreepLaw.fastsim,
 ) -> None:
     """Equivalent conicity (EN 15302), equilibrium, contact and flange contact of a wheelset."""
     from solver.contact import table_io
@@ -119,6 +131,10 @@ def contact(
             table_io.write(ConstraintTable.of(table, pair), table_out)
         except (ValueError, OSError) as exc:
             raise typer.BadParameter(str(exc), param_hint="--table-out") from None
+    if forces:
+        show_forces(table, y=y, yaw=yaw, load=load, speed=speed, friction=friction,
+                    creep_law=creep_law, units=units, as_json=as_json, csv=csv)
+        return
     f = report.functions
     if csv is not None and f is not None:
         write_csv(csv, FUNCTIONS, _function_rows(f), units)
