@@ -61,6 +61,12 @@ _PHASES = 2048
 """Points per cycle of the harmonic method's trapezoidal rule."""
 
 
+AMPLITUDE_TOLERANCE = 5.0e-7
+"""Amplitudes up to this much (m, half the 0.001 mm the refusal prints) beyond the largest a
+table holds are evaluated at the largest: the limit computed from the table is rounded in
+the message (and carries floating-point error), and the value printed must be accepted."""
+
+
 class DeltaRTable(Protocol):
     """Anything tabulating Δr over the wheelset lateral displacement (a contact table)."""
 
@@ -138,8 +144,7 @@ def equivalent_conicity_from_delta_r(y: ArrayLike, delta_r: ArrayLike, amplitude
     ``method``: "en15302" (module docstring, the value raildyn reports) or "harmonic"."""
     amplitude_array = np.asarray(amplitude, dtype=float)
     potential = _potential(y, delta_r)
-    flat = amplitude_array.ravel()
-    _check_amplitudes(potential, flat, method)
+    flat = _check_amplitudes(potential, amplitude_array.ravel(), method)
     values = _en15302(potential, flat)[2] if method == "en15302" else _harmonic(potential, flat)
     return values.reshape(amplitude_array.shape)
 
@@ -148,8 +153,8 @@ def kinematic_oscillation(y: ArrayLike, delta_r: ArrayLike, amplitude: ArrayLike
     """The EN 15302 oscillations themselves: equilibrium y0, turning points and tan γe at each
     amplitude (for reports and plots)."""
     potential = _potential(y, delta_r)
-    flat = np.atleast_1d(np.asarray(amplitude, dtype=float)).ravel()
-    _check_amplitudes(potential, flat, "en15302")
+    flat = _check_amplitudes(potential, np.atleast_1d(np.asarray(amplitude, dtype=float)).ravel(),
+                             "en15302")
     left, right, conicity = _en15302(potential, flat)
     return Oscillation(equilibrium=potential.equilibrium, amplitude=flat,
                        left_turning_point=potential.equilibrium - left,
@@ -258,21 +263,25 @@ def _equilibrium(y: Vector, delta_r: Vector) -> tuple[float, int]:
     return float(y[k0]), k0
 
 
-def _check_amplitudes(potential: _Potential, amplitude: Vector, method: Method) -> None:
+def _check_amplitudes(potential: _Potential, amplitude: Vector, method: Method) -> Vector:
+    """The amplitudes to evaluate: ``amplitude`` with those at the table's largest (within
+    ``AMPLITUDE_TOLERANCE``, the rounding of the limit the refusal prints) set to it.
+    Raises ConicityError beyond it."""
     if method not in METHODS:
         raise ConicityError(f"method must be one of {list(METHODS)}, not {method!r}")
     if amplitude.size == 0:
-        return
+        return amplitude
     if np.any(~np.isfinite(amplitude)) or np.any(amplitude <= 0):
         raise ConicityError("amplitudes must be positive (m)")
     y0, lo, hi = potential.equilibrium, potential.y[0], potential.y[-1]
     limit = potential.largest_amplitude() if method == "en15302" else min(y0 - lo, hi - y0)
-    if np.any(amplitude > limit):
+    if np.any(amplitude > limit + AMPLITUDE_TOLERANCE):
         raise ConicityError(
             f"amplitude {amplitude.max() * 1e3:.3f} mm out of range: the Δr table spans "
             f"[{lo * 1e3:.3f}, {hi * 1e3:.3f}] mm with the equilibrium at "
             f"y0 = {y0 * 1e3:.3f} mm, which holds amplitudes up to {limit * 1e3:.3f} mm "
             f"({method}); extend the table")
+    return np.minimum(amplitude, limit)
 
 
 def _en15302(potential: _Potential, amplitude: Vector) -> tuple[Vector, Vector, Vector]:

@@ -157,6 +157,25 @@ def test_amplitude_out_of_range_names_the_range():
         equivalent_conicity_from_delta_r(y, delta_r, 0.0)
 
 
+@pytest.mark.parametrize("pair", ["s1002/uic60", "heumann/worn-rail", "aar-1-20-new/worn-rail"])
+def test_the_largest_amplitude_the_table_holds_is_accepted_as_printed(pair):
+    """Issue 27: 'holds amplitudes up to 12.000 mm' then refused 12.000 mm (the computed
+    limit was 11.999999999999993 mm). The limit itself and its printed value are accepted
+    and give the limit's conicity; 1 µm beyond is still refused."""
+    from solver.contact.report import PairNames, pair_table
+
+    table = pair_table(PairNames.parse(pair))
+    y, delta_r = table.y, table.rolling_radius_difference()
+    limit = largest_amplitude(y, delta_r)
+    printed = round(limit * 1e3, 3) / 1e3
+    at_limit = equivalent_conicity_from_delta_r(y, delta_r, limit)
+    assert equivalent_conicity_from_delta_r(y, delta_r, printed) == pytest.approx(at_limit,
+                                                                                  rel=1e-9)
+    assert np.isfinite(at_limit) and at_limit > 0
+    with pytest.raises(ConicityError, match="out of range"):
+        equivalent_conicity_from_delta_r(y, delta_r, limit + 1e-6)
+
+
 def test_delta_r_without_a_sign_change_has_no_equilibrium():
     y = np.linspace(-0.01, 0.01, 21)
     with pytest.raises(ConicityError, match="does not change sign"):
