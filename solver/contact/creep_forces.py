@@ -38,6 +38,7 @@ from functools import lru_cache
 from typing import Literal
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 from pydantic import BaseModel, Field
 from scipy.special import ellipk
@@ -58,6 +59,7 @@ interpolated interior flag ≥ 0.5): within half a table step of a jump of the c
 its geometry is interpolated across the jump."""
 _SIDE_SIGN = np.array([[1.0, 1.0], [-1.0, -1.0]])
 _AZIMUTH_ITERATIONS = 6
+"""Newton steps on n_x(α) = 0 from α = 0 (|α| ≲ ψ tan δ: converged to rounding)."""
 _APPROACH_ITERATIONS = 60
 _APPROACH_TOLERANCE = 1.0e-10
 """Relative tolerance on the vertical load balance of a wheel in two-region contact."""
@@ -124,11 +126,6 @@ def _pair(pair: str) -> ContactTable:
     return pair_table(PairNames.parse(pair))
 
 
-def _unit(v: Array) -> Array:
-    result: Array = v / np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
-    return result
-
-
 def _cross(u: Array, v: Array) -> Array:
     """u × v over the last axis (length 3), broadcast (cheaper than np.cross on 2×2×3)."""
     return np.stack([u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1],
@@ -139,32 +136,59 @@ def _cross(u: Array, v: Array) -> Array:
 def centred_rolling_radius(table: ContactTable) -> float:
     """Mean rolling radius of the two wheels' contacts at y = 0 (m): pure rolling's r0."""
     centre = int(np.argmin(np.abs(table.y)))
-    return float(table.primary("rolling_radius")[centre].mean())
+    p = table.points
+    region = np.argmin(np.where(p.interior[centre], p.gap[centre], np.inf), axis=1)
+    return float(p.rolling_radius[centre, (LEFT, RIGHT), region].mean())
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
+def _kinematics_kernel(radius, axial, angle, roll, yaw, omega, out):  # type: ignore[no-untyped-def]
+    """Per patch [side, region]: point, normal, t1, t2 (track axes) and ξ, η, φ into
+    ``out[side, region, 0:15]`` (module docstring's kinematics)."""
+    cy, sy, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(roll), math.sin(roll)
+    rot = np.array([[cy, -sy * cr, sy * sr], [sy, cy * cr, -cy * sr], [0.0, sr, cr]])
+    for side in range(2):
+        sign = 1.0 if side == 0 else -1.0
+        for region in range(2):
+            cd, sd = math.cos(angle[side, region]), math.sin(angle[side, region])
+            p_coef, q_coef, r_coef = -cy * cd, sy * sr * cd, sign * sy * cr * sd
+            alpha = 0.0
+            for _ in range(_AZIMUTH_ITERATIONS):
+                f = p_coef * math.sin(alpha) + q_coef * math.cos(alpha) + r_coef
+                alpha -= f / (p_coef * math.cos(alpha) - q_coef * math.sin(alpha))
+            sa, ca = math.sin(alpha), math.cos(alpha)
+            r = radius[side, region]
+            pw = (r * sa, axial[side, region], -r * ca)
+            nw = (-cd * sa, -sign * sd, cd * ca)
+            o = out[side, region]
+            for k in range(3):
+                o[k] = rot[k, 0] * pw[0] + rot[k, 1] * pw[1] + rot[k, 2] * pw[2]
+                o[3 + k] = rot[k, 0] * nw[0] + rot[k, 1] * nw[1] + rot[k, 2] * nw[2]
+            # slip = e_x + (Ω/V) e_a × P with e_a = rot[:, 1]
+            slip = (1.0 + omega * (rot[1, 1] * o[2] - rot[2, 1] * o[1]),
+                    omega * (rot[2, 1] * o[0] - rot[0, 1] * o[2]),
+                    omega * (rot[0, 1] * o[1] - rot[1, 1] * o[0]))
+            t1 = (1.0 - o[3] * o[3], -o[3] * o[4], -o[3] * o[5])
+            size = math.sqrt(t1[0] ** 2 + t1[1] ** 2 + t1[2] ** 2)
+            o[6], o[7], o[8] = t1[0] / size, t1[1] / size, t1[2] / size
+            o[9] = o[4] * o[8] - o[5] * o[7]
+            o[10] = o[5] * o[6] - o[3] * o[8]
+            o[11] = o[3] * o[7] - o[4] * o[6]
+            o[12] = slip[0] * o[6] + slip[1] * o[7] + slip[2] * o[8]
+            o[13] = slip[0] * o[9] + slip[1] * o[10] + slip[2] * o[11]
+            o[14] = omega * (rot[0, 1] * o[3] + rot[1, 1] * o[4] + rot[2, 1] * o[5])
 
 
 def _kinematics(radius: Array, axial: Array, angle: Array, roll: float, yaw: float,
                 omega: float) -> dict[str, Array]:
     """Point, normal, axes and creepages of the four patches (module docstring); inputs
     (2, 2), vectors (2, 2, 3) in track axes."""
-    cy, sy, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(roll), math.sin(roll)
-    rot = np.array([[cy, -sy * cr, sy * sr], [sy, cy * cr, -cy * sr], [0.0, sr, cr]])
-    cd, sd = np.cos(angle), np.sin(angle)
-    p_coef, q_coef, r_coef = -cy * cd, sy * sr * cd, _SIDE_SIGN * sy * cr * sd
-    azimuth = np.zeros_like(angle)
-    for _ in range(_AZIMUTH_ITERATIONS):
-        f = p_coef * np.sin(azimuth) + q_coef * np.cos(azimuth) + r_coef
-        azimuth -= f / (p_coef * np.cos(azimuth) - q_coef * np.sin(azimuth))
-    sa, ca = np.sin(azimuth), np.cos(azimuth)
-    point = np.stack([radius * sa, axial, -radius * ca], axis=-1) @ rot.T
-    normal = np.stack([-cd * sa, -_SIDE_SIGN * sd, cd * ca], axis=-1) @ rot.T
-    axle = rot[:, 1]
-    slip = omega * _cross(np.broadcast_to(axle, point.shape), point)
-    slip[..., 0] += 1.0
-    t1 = _unit(np.array([1.0, 0.0, 0.0]) - normal[..., :1] * normal)
-    t2 = _cross(normal, t1)
-    return {"point": point, "normal": normal, "t1": t1, "t2": t2,
-            "xi": np.sum(slip * t1, axis=-1), "eta": np.sum(slip * t2, axis=-1),
-            "phi": omega * (normal @ axle)}
+    out = np.empty((2, 2, 15))
+    _kinematics_kernel(np.ascontiguousarray(radius), np.ascontiguousarray(axial),
+                       np.ascontiguousarray(angle), roll, yaw, omega, out)
+    return {"point": out[..., 0:3], "normal": out[..., 3:6], "t1": out[..., 6:9],
+            "t2": out[..., 9:12], "xi": out[..., 12], "eta": out[..., 13], "phi": out[..., 14]}
 
 
 def _unit_approach(a: Array, b: Array, youngs_modulus: float, poisson: float) -> Array:

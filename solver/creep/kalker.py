@@ -25,6 +25,7 @@ quadratically (Lagrange, through ν = 0, 0.25, 0.5) in ν.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -98,13 +99,19 @@ def kalker_coefficient(name: str, aspect_ratio: ArrayLike, poisson_ratio: float
     if np.any(ratio < 0.1 - 1e-12) or np.any(ratio > 10.0 + 1e-12):
         raise ValueError("a/b outside Kalker's table (0.1 ... 10); limit the patch aspect ratio"
                          " (the MIT report limits flange patches to a/b = 10)")
-    weights = _lagrange_weights(poisson_ratio)
-    narrow = np.asarray(_A_OVER_B[name]) @ weights
-    wide = np.asarray(_B_OVER_A[name]) @ weights
+    narrow, wide = _columns(name, float(poisson_ratio))
     small = np.interp(np.minimum(ratio, 1.0), _G, narrow)
     large = np.interp(1.0 / np.maximum(ratio, 1.0), _G, wide)
     result: NDArray[np.float64] = np.where(ratio <= 1.0, small, large)
     return result
+
+
+@lru_cache(maxsize=64)
+def _columns(name: str, nu: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The a/b ≤ 1 and b/a ≤ 1 columns of coefficient ``name`` at ν (interpolated once per
+    ν: every creep-law call asks for the same few)."""
+    weights = _lagrange_weights(nu)
+    return np.asarray(_A_OVER_B[name]) @ weights, np.asarray(_B_OVER_A[name]) @ weights
 
 
 def _lagrange_weights(nu: float) -> NDArray[np.float64]:
