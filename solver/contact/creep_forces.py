@@ -43,8 +43,9 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, Field
 from scipy.special import ellipk
 
-from solver.contact.geometry import FLANGE, LEFT, RIGHT, TREAD, ContactTable
-from solver.contact.patches import ellipses, points_at
+from solver.contact.geometry import LEFT, RIGHT, ZONE_SEPARATION, ContactTable
+from solver.contact.hertz import contact_ellipse, wheel_longitudinal_curvature
+from solver.contact.patches import at_displacement, points_at
 from solver.contact.report import PairNames, pair_table
 from solver.creep import creep_law as law_named
 
@@ -57,7 +58,12 @@ NEAREST_NODE = 0.5
 """A region has a patch where it holds a genuine minimum at the table node nearer to y (its
 interpolated interior flag ≥ 0.5): within half a table step of a jump of the contact point
 its geometry is interpolated across the jump."""
-_SIDE_SIGN = np.array([[1.0, 1.0], [-1.0, -1.0]])
+_SIDE_SIGN = np.array([[1.0], [-1.0]])
+REGIONS = ("tread", "flange", "second-zone")
+"""Patches of a wheel: its tread and flange regions' points and the second contact zone
+(``ContactPoints.second_zone``: tread and throat of S1002/UIC60 near y = 5 mm)."""
+_FIELDS = ("wheel_position", "rail_position", "lateral_position", "rolling_radius",
+           "contact_angle")
 _AZIMUTH_ITERATIONS = 6
 """Newton steps on n_x(α) = 0 from α = 0 (|α| ≲ ψ tan δ: converged to rounding)."""
 _APPROACH_ITERATIONS = 60
@@ -69,7 +75,9 @@ class PatchForces(BaseModel):
     """One contact patch of one wheel (SI; forces and moment on the wheel)."""
 
     side: Literal["left", "right"] = Field(description="Wheel the patch is on")
-    region: Literal["tread", "flange"] = Field(description="Contact region of the wheel")
+    region: Literal["tread", "flange", "second-zone"] = Field(
+        description="Contact region of the wheel, or its second contact zone (a second "
+                    "local minimum of the clearance, e.g. tread and throat)")
     wheel_position: float = Field(description="Profile coordinate of the point on the wheel, m")
     rail_position: float = Field(description="Profile coordinate of the point on the rail, m")
     lateral_position: float = Field(
@@ -126,6 +134,11 @@ def _pair(pair: str) -> ContactTable:
     return pair_table(PairNames.parse(pair))
 
 
+@lru_cache(maxsize=16)
+def _pair_radius(pair: str) -> float:
+    return centred_rolling_radius(_pair(pair))
+
+
 def _cross(u: Array, v: Array) -> Array:
     """u × v over the last axis (length 3), broadcast (cheaper than np.cross on 2×2×3)."""
     return np.stack([u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1],
@@ -150,7 +163,7 @@ def _kinematics_kernel(radius, axial, angle, roll, yaw, omega, out):  # type: ig
     rot = np.array([[cy, -sy * cr, sy * sr], [sy, cy * cr, -cy * sr], [0.0, sr, cr]])
     for side in range(2):
         sign = 1.0 if side == 0 else -1.0
-        for region in range(2):
+        for region in range(angle.shape[1]):
             cd, sd = math.cos(angle[side, region]), math.sin(angle[side, region])
             p_coef, q_coef, r_coef = -cy * cd, sy * sr * cd, sign * sy * cr * sd
             alpha = 0.0
@@ -182,13 +195,39 @@ def _kinematics_kernel(radius, axial, angle, roll, yaw, omega, out):  # type: ig
 
 def _kinematics(radius: Array, axial: Array, angle: Array, roll: float, yaw: float,
                 omega: float) -> dict[str, Array]:
-    """Point, normal, axes and creepages of the four patches (module docstring); inputs
-    (2, 2), vectors (2, 2, 3) in track axes."""
-    out = np.empty((2, 2, 15))
+    """Point, normal, axes and creepages of the patches (module docstring); inputs
+    (2 sides, regions), vectors (2, regions, 3) in track axes."""
+    out = np.empty((*angle.shape, 15))
     _kinematics_kernel(np.ascontiguousarray(radius), np.ascontiguousarray(axial),
                        np.ascontiguousarray(angle), roll, yaw, omega, out)
     return {"point": out[..., 0:3], "normal": out[..., 3:6], "t1": out[..., 6:9],
             "t2": out[..., 9:12], "xi": out[..., 12], "eta": out[..., 13], "phi": out[..., 14]}
+
+
+def _zones(table: ContactTable, y: float, youngs: float, poisson: float
+           ) -> tuple[dict[str, Array], Array, Array, Array]:
+    """Per side and ``REGIONS`` (2, 3): the point fields, the clearance above the wheel's
+    contact and the unit-load Hertz semi-axes (NaN where no patch can form: a region
+    without a genuine minimum at the nearer node, ``NEAREST_NODE``, or surfaces not convex
+    towards each other). The second zone counts where it lies apart (``ZONE_SEPARATION``
+    along the wheel) from the regions' points, so that no point is taken twice."""
+    names = (*_FIELDS, "wheel_curvature", "rail_curvature")
+    regions = points_at(table, y, (*names, "gap", "interior"))
+    zone = points_at(table, y, names, table.points.second_zone)
+    zone_gap = at_displacement(table, y, table.points.second_gap)
+    fields = {n: np.column_stack([regions[n], zone[n]]) for n in names}
+    apart = np.all((np.abs(regions["wheel_position"] - zone["wheel_position"][:, None])
+                    >= ZONE_SEPARATION) | (regions["interior"] < NEAREST_NODE), axis=1)
+    exists = np.column_stack([regions["interior"] >= NEAREST_NODE,
+                              apart & np.isfinite(zone_gap)])
+    lateral = fields["wheel_curvature"] + fields["rail_curvature"]
+    valid = exists & np.isfinite(lateral) & (lateral > 0)
+    longitudinal = wheel_longitudinal_curvature(np.where(valid, fields["rolling_radius"], 1.0),
+                                                np.where(valid, fields["contact_angle"], 0.0))
+    a, b = contact_ellipse(np.ones(valid.shape), longitudinal, np.where(valid, lateral, 1.0),
+                           youngs, poisson)
+    gap = np.column_stack([regions["gap"], zone_gap])
+    return fields, gap, np.where(valid, a, np.nan), np.where(valid, b, np.nan)
 
 
 def _unit_approach(a: Array, b: Array, youngs_modulus: float, poisson: float) -> Array:
@@ -203,31 +242,31 @@ def _unit_approach(a: Array, b: Array, youngs_modulus: float, poisson: float) ->
 def _wheel_loads(load: float, gap: Array, vertical: Array, unit_approach: Array) -> Array:
     """Normal forces of one wheel's candidate regions (module docstring): ``gap`` (m),
     ``vertical`` n_z and ``unit_approach`` (m at 1 N) per region, NaN/inf where none."""
-    candidate = np.isfinite(gap) & np.isfinite(unit_approach) & (vertical > 0)
     forces = np.zeros(gap.shape)
-    if not np.any(candidate):
+    candidates = [k for k in range(gap.size) if math.isfinite(gap[k])
+                  and math.isfinite(unit_approach[k]) and vertical[k] > 0]
+    if not candidates:
         return forces
-    g, nz, d1 = gap[candidate], vertical[candidate], unit_approach[candidate]
-    primary = int(np.argmin(g))
-    if g.size == 1:
-        forces[candidate] = load / nz
+    g = [float(gap[k]) for k in candidates]
+    nz = [float(vertical[k]) for k in candidates]
+    d1 = [float(unit_approach[k]) for k in candidates]
+    primary = g.index(min(g))
+    if len(candidates) == 1:
+        forces[candidates[0]] = load / nz[0]
         return forces
-
-    def balance(d: float) -> tuple[float, float]:
-        pen = np.maximum((d - g) * nz, 0.0)
-        loads = (pen / d1) ** 1.5
-        return float(np.sum(loads * nz) - load), float(np.sum(1.5 * loads / np.where(
-            pen > 0, pen, 1.0) * nz * nz))
-
     # the primary region alone would need this approach; sharing needs less
-    d = float(g[primary] + d1[primary] * (load / nz[primary]) ** (2.0 / 3.0) / nz[primary])
+    d = g[primary] + d1[primary] * (load / nz[primary]) ** (2.0 / 3.0) / nz[primary]
     for _ in range(_APPROACH_ITERATIONS):  # Newton on a convex, rising balance: from above
-        residual, slope = balance(d)
+        pen = [max((d - gi) * ni, 0.0) for gi, ni in zip(g, nz, strict=True)]
+        loads = [(p / di) ** 1.5 for p, di in zip(pen, d1, strict=True)]
+        residual = sum(f * ni for f, ni in zip(loads, nz, strict=True)) - load
         if abs(residual) <= _APPROACH_TOLERANCE * load:
             break
+        slope = sum(1.5 * f / p * ni * ni for f, p, ni in zip(loads, pen, nz, strict=True)
+                    if p > 0)
         d -= residual / slope
-    pen = np.maximum((d - g) * nz, 0.0)
-    forces[candidate] = (pen / d1) ** 1.5
+    for k, gi, ni, di in zip(candidates, g, nz, d1, strict=True):
+        forces[k] = (max((d - gi) * ni, 0.0) / di) ** 1.5
     return forces
 
 
@@ -243,7 +282,10 @@ def creep_forces(pair_or_table: str | ContactTable, *, y: float, yaw: float = 0.
     (m/s); ``friction`` μ; ``creep_law`` a name of ``solver.creep.CREEP_LAW_NAMES`` with
     ``law_options``; ``longitudinal_creepage`` ξ0 of the wheelset (0: pure rolling).
     """
-    table = _pair(pair_or_table) if isinstance(pair_or_table, str) else pair_or_table
+    if isinstance(pair_or_table, str):
+        table, r0 = _pair(pair_or_table), _pair_radius(pair_or_table)
+    else:
+        table, r0 = pair_or_table, centred_rolling_radius(pair_or_table)
     if not table.y[0] <= y <= table.y[-1]:
         raise ValueError(f"y = {y * 1e3:.3g} mm lies outside the contact table "
                          f"[{table.y[0] * 1e3:.3g}, {table.y[-1] * 1e3:.3g}] mm")
@@ -253,17 +295,14 @@ def creep_forces(pair_or_table: str | ContactTable, *, y: float, yaw: float = 0.
     law = law_named(creep_law, **(law_options or {}))
     youngs = 2.0 * shear_modulus * (1.0 + poisson)
     roll = float(np.interp(y, table.y, table.roll))
-    field = points_at(table, y, ("wheel_position", "rail_position", "lateral_position",
-                                 "rolling_radius", "contact_angle", "gap"))
-    unit_a, unit_b = ellipses(table, y, 1.0, youngs_modulus=youngs, poisson_ratio=poisson,
-                              least_interior=NEAREST_NODE)
-    present = np.isfinite(unit_a) & np.isfinite(field["gap"])
-    gap = np.where(present, field["gap"], np.inf)
+    field, gap, unit_a, unit_b = _zones(table, y, youngs, poisson)
+    present = np.isfinite(unit_a) & np.isfinite(gap)
+    gap = np.where(present, gap, np.inf)
     gap = gap - np.min(gap, axis=1, keepdims=True)  # the wheel's contact: 0
     axial = _SIDE_SIGN * (table.layout.wheel_offset + field["wheel_position"])  # along e_a
     radius = np.where(np.isfinite(unit_a), field["rolling_radius"], table.layout.nominal_radius)
     angle = np.where(np.isfinite(unit_a), field["contact_angle"], 0.0)
-    omega = (1.0 - longitudinal_creepage) / centred_rolling_radius(table)
+    omega = (1.0 - longitudinal_creepage) / r0
     kin = _kinematics(radius, np.where(np.isfinite(axial), axial, 0.0), angle, roll, yaw,
                       omega)
     approach = _unit_approach(unit_a, unit_b, youngs, poisson)
@@ -280,7 +319,7 @@ def creep_forces(pair_or_table: str | ContactTable, *, y: float, yaw: float = 0.
              + fs[..., None] * kin["t2"])
     moment = _cross(kin["point"], force) + mn[..., None] * kin["normal"]
     rows = [_patch_row(s, r, field, kin, a, b, normal_force, fx, fs, mn, force)
-            for s in (LEFT, RIGHT) for r in (TREAD, FLANGE) if loaded[s, r]]
+            for s in (LEFT, RIGHT) for r in range(len(REGIONS)) if loaded[s, r]]
     wheels = [WheelForces(side="left" if s == LEFT else "right",
                           longitudinal=float(force[s, :, 0].sum()),
                           lateral=float(force[s, :, 1].sum()),
@@ -299,14 +338,14 @@ def _patch_row(s: int, r: int, field: dict[str, Array], kin: dict[str, Array], a
                force: Array) -> PatchForces:
     n = kin["normal"][s, r]
     return PatchForces(
-        side="left" if s == LEFT else "right", region="tread" if r == TREAD else "flange",
+        side="left" if s == LEFT else "right", region=REGIONS[r],
         wheel_position=float(field["wheel_position"][s, r]),
         rail_position=float(field["rail_position"][s, r]),
         lateral_position=float(field["lateral_position"][s, r]),
         longitudinal_position=float(kin["point"][s, r, 0]),
         rolling_radius=float(field["rolling_radius"][s, r]),
         contact_angle=float(field["contact_angle"][s, r]),
-        contact_plane_angle=float(math.atan2(-_SIDE_SIGN[s, r] * n[1], n[2])),
+        contact_plane_angle=float(math.atan2(-_SIDE_SIGN[s, 0] * n[1], n[2])),
         semi_axis_longitudinal=float(a[s, r]), semi_axis_lateral=float(b[s, r]),
         longitudinal_creepage=float(kin["xi"][s, r]), lateral_creepage=float(kin["eta"][s, r]),
         spin_creepage=float(kin["phi"][s, r]), normal_force=float(normal_force[s, r]),

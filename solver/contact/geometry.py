@@ -53,7 +53,7 @@ _ROLL_BRACKET = 0.08
 _JUMP = 0.2
 """Contact-angle step between neighbouring table nodes taken as a jump to a separate
 contact point (rad); continuous flange climbing moves well under 0.1 rad per 0.1 mm."""
-_ZONE_SEPARATION = 1.0e-3
+ZONE_SEPARATION = 1.0e-3
 """Least distance along the wheel profile (m) between the contact and another local minimum
 of the gap for the two to count as separate contact zones (closer minima are sampling
 ripples of one zone)."""
@@ -111,9 +111,10 @@ class ContactPoints:
     interior: the region's minimum is a genuine local minimum (not at the region's edge nor
         next to the end of the rail).
     second_gap: shape (n, 2): clearance above the wheel's contact of the lowest other
-        local minimum of the gap along the whole wheel, at least ``_ZONE_SEPARATION`` away
+        local minimum of the gap along the whole wheel, at least ``ZONE_SEPARATION`` away
         on the wheel (a second contact zone: tread + throat of S1002/UIC60 both lie in the
         tread region); inf if there is none.
+    second_zone: that zone's point (``SecondZone``), NaN where there is none.
     """
 
     wheel_position: NDArray[np.float64]
@@ -126,6 +127,21 @@ class ContactPoints:
     gap: NDArray[np.float64]
     interior: NDArray[np.bool_]
     second_gap: NDArray[np.float64]
+    second_zone: SecondZone
+
+
+@dataclass(frozen=True)
+class SecondZone:
+    """The point of each wheel's second contact zone (``ContactPoints.second_gap``), shape
+    (n, 2), the fields and units of ``ContactPoints``; NaN where there is no such zone."""
+
+    wheel_position: NDArray[np.float64]
+    rail_position: NDArray[np.float64]
+    lateral_position: NDArray[np.float64]
+    rolling_radius: NDArray[np.float64]
+    contact_angle: NDArray[np.float64]
+    wheel_curvature: NDArray[np.float64]
+    rail_curvature: NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -265,16 +281,20 @@ def _region_minimum(gap: FloatArray, mask: BoolArray) -> tuple[IntArray, BoolArr
     return k, interior
 
 
-def _second_zone_gap(gap: FloatArray, u: FloatArray) -> FloatArray:
-    """Per row, the lowest local minimum of ``gap`` at least ``_ZONE_SEPARATION`` from the
-    row's global minimum along ``u``, relative to the global minimum (inf if none)."""
+def _second_zone_gap(gap: FloatArray, u: FloatArray) -> tuple[FloatArray, IntArray]:
+    """Per row, the lowest local minimum of ``gap`` at least ``ZONE_SEPARATION`` from the
+    row's global minimum along ``u``, relative to the global minimum (inf if none), and its
+    sample index (-1 if none)."""
     inner = gap[:, 1:-1]
     local = (inner < gap[:, :-2]) & (inner <= gap[:, 2:]) & np.isfinite(inner)
     contact = u[np.argmin(gap, axis=1)]
-    apart = np.abs(u[None, 1:-1] - contact[:, None]) >= _ZONE_SEPARATION
-    second = np.where(local & apart, inner, np.inf).min(axis=1)
+    apart = np.abs(u[None, 1:-1] - contact[:, None]) >= ZONE_SEPARATION
+    candidates = np.where(local & apart, inner, np.inf)
+    k = np.argmin(candidates, axis=1)
+    second = candidates[np.arange(gap.shape[0]), k]
     result: FloatArray = second - gap.min(axis=1)
-    return result
+    index: IntArray = np.where(np.isfinite(second), k + 1, -1)
+    return result, index
 
 
 def _gap_and_slope(y: FloatArray, roll: FloatArray, side_sign: float,
@@ -362,38 +382,51 @@ def contact_table(wheel: Profile, rail: Profile, layout: TrackLayout, *,
         "contact_angle", "wheel_curvature", "rail_curvature", "gap")}
     interior = np.zeros((n, 2, 2), dtype=bool)
     second_gap = np.full((n, 2), np.inf)
+    second = {k: np.full((n, 2), np.nan) for k in _POINT_FIELDS}
     rows = np.arange(n)
     for side, sign in ((LEFT, 1.0), (RIGHT, -1.0)):
         data = sides[side]
-        wheel_side, inclined, side_layout = data.wheel, data.rail, data.layout
         u, zw = data.wheel_samples
-        gauge_point = data.rail_args[2]
-        gap, rail_coordinate = _side_gaps(y, roll, sign, u, zw, side_layout, *data.rail_args)
+        gap, rail_coordinate = _side_gaps(y, roll, sign, u, zw, data.layout, *data.rail_args)
         contact_gap = gap.min(axis=1)
-        second_gap[:, side] = _second_zone_gap(gap, u)
-        for region, mask in enumerate(_regions(wheel_side, u)):
+        second_gap[:, side], k2 = _second_zone_gap(gap, u)
+        zone = _point_at(np.maximum(k2, 0), gap, rail_coordinate, data, layout.gauge)
+        for name, values in zone.items():
+            second[name][:, side] = np.where(k2 >= 0, values, np.nan)
+        for region, mask in enumerate(_regions(data.wheel, u)):
             if not np.any(mask):
                 fields["gap"][:, side, region] = np.inf
                 continue
             k, inside = _region_minimum(gap, mask)
-            offset = _parabolic_offset(gap, k)
-            wheel_u = u[k] + offset * _WHEEL_STEP
-            rail_u = rail_coordinate[rows, k] + offset * (
-                rail_coordinate[rows, np.minimum(k + 1, u.size - 1)] - rail_coordinate[rows, k])
-            fields["wheel_position"][:, side, region] = wheel_u
-            fields["rail_position"][:, side, region] = rail_u
-            fields["lateral_position"][:, side, region] = (
-                rail_u - gauge_point + layout.gauge / 2.0)
-            fields["rolling_radius"][:, side, region] = (
-                side_layout.nominal_radius - wheel_side.height(wheel_u))
-            fields["contact_angle"][:, side, region] = np.arctan(wheel_side.slope(wheel_u))
-            fields["wheel_curvature"][:, side, region] = wheel_side.curvature(wheel_u)
-            fields["rail_curvature"][:, side, region] = -inclined.curvature(rail_u)
+            for name, values in _point_at(k, gap, rail_coordinate, data, layout.gauge).items():
+                fields[name][:, side, region] = values
             fields["gap"][:, side, region] = gap[rows, k] - contact_gap
             interior[:, side, region] = inside
-    return ContactTable(y=y, roll=roll, points=ContactPoints(**fields, interior=interior,
-                                                             second_gap=second_gap),
-                        layout=layout)
+    points = ContactPoints(**fields, interior=interior, second_gap=second_gap,
+                           second_zone=SecondZone(**second))
+    return ContactTable(y=y, roll=roll, points=points, layout=layout)
+
+
+_POINT_FIELDS = ("wheel_position", "rail_position", "lateral_position", "rolling_radius",
+                 "contact_angle", "wheel_curvature", "rail_curvature")
+
+
+def _point_at(k: IntArray, gap: FloatArray, rail_coordinate: FloatArray, side: _Side,
+              gauge: float) -> dict[str, FloatArray]:
+    """``_POINT_FIELDS`` of the point at wheel sample ``k`` of each row, refined to the
+    parabola's minimum through its neighbours (``_parabolic_offset``)."""
+    rows = np.arange(gap.shape[0])
+    u = side.wheel_samples[0]
+    offset = _parabolic_offset(gap, k)
+    wheel_u = u[k] + offset * _WHEEL_STEP
+    rail_u = rail_coordinate[rows, k] + offset * (
+        rail_coordinate[rows, np.minimum(k + 1, u.size - 1)] - rail_coordinate[rows, k])
+    return {"wheel_position": wheel_u, "rail_position": rail_u,
+            "lateral_position": rail_u - side.rail_args[2] + gauge / 2.0,
+            "rolling_radius": side.layout.nominal_radius - side.wheel.height(wheel_u),
+            "contact_angle": np.arctan(side.wheel.slope(wheel_u)),
+            "wheel_curvature": side.wheel.curvature(wheel_u),
+            "rail_curvature": -side.rail.curvature(rail_u)}
 
 
 def _regions(wheel: Profile, u: FloatArray) -> tuple[BoolArray, BoolArray]:

@@ -51,21 +51,21 @@ def at_displacement(table: ContactTable, y: ArrayLike, values: NDArray[np.float6
     return np.stack(columns, axis=-1).reshape(y.shape + values.shape[1:])
 
 
-def points_at(table: ContactTable, y: ArrayLike, names: tuple[str, ...]
-              ) -> dict[str, NDArray[np.float64]]:
+def points_at(table: ContactTable, y: ArrayLike, names: tuple[str, ...],
+              source: object | None = None) -> dict[str, NDArray[np.float64]]:
     """``ContactPoints`` fields ``names`` (``interior`` as 0/1) at displacement(s) ``y`` as
-    ``at_displacement``; one bracket for all of them when ``y`` is a single value (what
-    ``creep_forces`` asks per position)."""
+    ``at_displacement``, or those of ``source`` (e.g. ``table.points.second_zone``); one
+    bracket for all of them when ``y`` is a single value (what ``creep_forces`` asks per
+    position)."""
     y = np.asarray(y, dtype=float)
+    origin = table.points if source is None else source
     if y.ndim == 0:
         grid = table.y
         j = min(max(int(np.searchsorted(grid, float(y), side="right")) - 1, 0), grid.size - 2)
-        rows = np.stack([getattr(table.points, n)[j:j + 2].astype(float) for n in names],
-                        axis=1)
+        rows = np.stack([getattr(origin, n)[j:j + 2].astype(float) for n in names], axis=1)
         values = _at_one(grid[j:j + 2], float(y), rows)
         return dict(zip(names, values))
-    return {n: at_displacement(table, y, getattr(table.points, n).astype(float))
-            for n in names}
+    return {n: at_displacement(table, y, getattr(origin, n).astype(float)) for n in names}
 
 
 def _at_one(grid: NDArray[np.float64], y: float, values: NDArray[np.float64]

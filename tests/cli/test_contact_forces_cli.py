@@ -24,6 +24,7 @@ def test_table_lists_both_wheels_patches_with_units():
     output = run(*FORCES)
     assert "FN [kN]" in output and "u wheel [mm]" in output and "φ [1/m]" in output
     assert "│ left  │ tread" in output and "│ right │ tread" in output
+    assert "│ left  │ second-zone" in output
     assert "sums per wheel" in output
 
 
@@ -42,7 +43,8 @@ def test_csv_has_one_row_per_patch(tmp_path):
     path = tmp_path / "forces.csv"
     run(*FORCES, "--csv", str(path), "--creep-law", "polach")
     rows = list(csv.DictReader(path.open()))
-    assert [r["wheel"] for r in rows] == ["left", "right"]
+    assert [(r["wheel"], r["region"]) for r in rows] == [
+        ("left", "tread"), ("left", "second-zone"), ("right", "tread")]  # two zones at 5 mm
     assert float(rows[0]["FN [kN]"]) > 10.0
 
 

@@ -22,12 +22,16 @@ def _forces(y, yaw=0.0, law="fastsim", **options):
 
 
 def test_centred_wheelset_rolls_without_longitudinal_creep_and_mirrors():
+    """S1002 on UIC60 1:40 touches centred in two zones (u = 3.25 and -7.7 mm) on each wheel."""
     r = _forces(0.0)
-    left, right = r.patches
-    assert (left.side, right.side) == ("left", "right")
-    assert left.longitudinal_creepage == pytest.approx(0.0, abs=1e-12)
-    assert left.spin_creepage == pytest.approx(-right.spin_creepage, rel=1e-9)
-    assert left.lateral_force == pytest.approx(-right.lateral_force, rel=1e-9)
+    left = [p for p in r.patches if p.side == "left"]
+    right = [p for p in r.patches if p.side == "right"]
+    assert [p.region for p in left] == [p.region for p in right] == ["tread", "second-zone"]
+    assert left[0].longitudinal_creepage == pytest.approx(0.0, abs=1e-12)
+    for a, b in zip(left, right, strict=True):
+        assert a.normal_force == pytest.approx(b.normal_force, rel=1e-9)
+        assert a.spin_creepage == pytest.approx(-b.spin_creepage, rel=1e-9)
+        assert a.lateral_force == pytest.approx(-b.lateral_force, rel=1e-9)
     assert r.force[1] == pytest.approx(0.0, abs=1e-6)
     assert r.wheels[0].lateral == pytest.approx(-r.wheels[1].lateral, rel=1e-9)
 
@@ -64,6 +68,8 @@ def test_kinematics_agree_with_the_curving_kernel_on_tangent_track(y, yaw):
                              centred_rolling_radius(table), np.full((2, 2), Q),
                              CreepCoefficientSet(zero, zero, zero, zero, Q), MU)
     for p in r.patches:
+        if p.region == "second-zone":  # the curving kernel has tread and flange points only
+            continue
         s, k = (0 if p.side == "left" else 1), (TREAD if p.region == "tread" else FLANGE)
         creepage = state.creepage[s, k]
         assert p.longitudinal_creepage == pytest.approx(creepage[0], rel=1e-6, abs=1e-12)

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from solver.contact import library
 from solver.contact.conicity import nominal_conicity
-from solver.contact.geometry import FLANGE, LEFT, RIGHT, TrackLayout, contact_table
+from solver.contact.geometry import FLANGE, LEFT, RIGHT, TREAD, TrackLayout, contact_table
 from solver.contact.patches import patches
 from solver.contact.profiles import from_arrays
 
@@ -116,3 +116,16 @@ def test_no_minimum_is_taken_beyond_the_ends_of_the_rail():
     assert beyond[:8].all()
     assert not table.points.interior[beyond, LEFT, FLANGE].any()
     assert np.isnan(patches(table, table.y, 5.0e4).a[beyond, LEFT, FLANGE]).all()
+
+
+def test_the_second_zone_has_its_own_point(s1002_uic60):
+    """The second zone found at y = 5 mm carries its point (position, radius, angle,
+    curvatures) for creep_forces; where there is no second zone its fields are NaN."""
+    i = int(np.argmin(np.abs(s1002_uic60.y - 0.005)))
+    zone = s1002_uic60.points.second_zone
+    u = zone.wheel_position[i, LEFT]
+    assert abs(u - s1002_uic60.points.wheel_position[i, LEFT, TREAD]) > 5e-3
+    assert 0.0 < zone.contact_angle[i, LEFT] < s1002_uic60.points.contact_angle[i, LEFT, TREAD]
+    none = ~np.isfinite(s1002_uic60.points.second_gap)
+    assert np.isnan(zone.rolling_radius[none]).all()
+    assert np.isfinite(zone.rolling_radius[~none]).all()

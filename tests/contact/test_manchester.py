@@ -29,3 +29,19 @@ def test_every_case_gives_finite_forces_on_both_wheels_within_the_adhesion_limit
             assert np.isfinite([p.normal_force, p.longitudinal_force, p.lateral_force]).all()
             assert np.hypot(p.longitudinal_force, p.lateral_force) <= (
                 manchester.FRICTION * p.normal_force * (1 + 1e-9))
+
+
+def test_two_contact_zones_on_the_flanging_wheel_at_5_mm():
+    """A-2.2: at y = 5 mm the left wheel touches at the throat and on the tread (the
+    second zone, 0.03 mm above the first in the rigid geometry) and both carry load at
+    10 kN; one approach holds them (solver.contact.creep_forces)."""
+    r = manchester.case(0.005, 0.0)
+    left = [p for p in r.patches if p.side == "left"]
+    assert [p.region for p in left] == ["tread", "second-zone"]
+    throat, tread = left
+    assert throat.contact_angle > 0.25 > tread.contact_angle
+    assert abs(throat.wheel_position - tread.wheel_position) > 5e-3
+    assert 0 < tread.normal_force < throat.normal_force
+    vertical = sum(p.normal_force * np.cos(p.contact_plane_angle) for p in left)
+    assert vertical == pytest.approx(manchester.LOAD, rel=1e-9)
+    assert [p.region for p in manchester.case(0.0055, 0.0).patches] == ["tread", "tread"]
