@@ -2,13 +2,15 @@
 
 ``creep_forces('s1002/uic60', y=5e-3, yaw=12e-3, normal_load=1e4, speed=2, friction=0.3,
 creep_law='fastsim')`` answers what a contact engineer checks (the Manchester contact
-benchmark's quantities, Shackleton & Iwnicki 2008): per wheel and contact region (tread,
-flange) the contact point, contact angle, Hertz semi-axes, creepages, normal force and the
-creep forces, and their sums on the wheelset in track axes.
+benchmark's quantities, Shackleton & Iwnicki 2008): per wheel and patch (tread, flange,
+and the second zone where the clearance has another local minimum, ``REGIONS``) the contact
+point, contact angle, Hertz semi-axes, creepages, normal force and the creep forces, and
+their sums on the wheelset in track axes.
 
 - Geometry: the rigid contact table of the pair (``solver.contact.geometry``) at ``y`` gives
-  the wheelset roll φ and, per region, the rolling radius r, the contact angle δ (wheelset
-  frame), the position along the axle and the clearance g above the wheel's contact,
+  the wheelset roll φ and, per patch, the rolling radius r, the contact angle δ (wheelset
+  frame), the position along the axle, the profile curvatures and the clearance g above the
+  wheel's contact,
   interpolated linearly between the table's nodes (``NEAREST_NODE``).
   The yaw ψ moves the patch round the wheel to the azimuth α where the wheel's normal is
   perpendicular to the track (n_x = 0; the same condition as ``solver.curving.contact`` at
