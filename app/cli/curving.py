@@ -13,7 +13,6 @@ from app.cli.output import Column, echo, print_table, quantity
 
 if TYPE_CHECKING:  # the command imports the solver lazily (start-up time); these are types
     from solver.curving.result import CurvingResult
-    from solver.spec import VehicleSpec
 
 
 def _trucks_columns(units: Units) -> list[Column]:
@@ -27,28 +26,15 @@ def _trucks_columns(units: Units) -> list[Column]:
             Column("flanging wheel L/V", "1", digits=".3f")]
 
 
-def cant_deficiency_angle(text: str, contact_half_distance: float) -> float:
-    """φ_d (rad) from an angle ('3 deg') or a height over the contact points ('75 mm',
-    '3 in'): sin φ_d = h / 2a."""
-    from solver.units import to_si
-
-    try:
-        return to_si(text, "rad")
-    except ValueError:
-        height = to_si(text, "m")
-    if not 0 <= height < 2 * contact_half_distance:
-        raise typer.BadParameter(f"{text!r} is not a cant deficiency height below 2a",
-                                 param_hint="--cant-deficiency")
-    return math.asin(height / (2 * contact_half_distance))
-
-
 def curving_command(
     source: Annotated[str, typer.Argument(metavar="PRESET_OR_SPEC_FILE")],
-    degree_of_curve: Annotated[float | None, typer.Option(help="Degree of curve D")] = None,
+    degree_of_curve: Annotated[float | None, typer.Option(
+        help="Degree of curve D (0: tangent track)")] = None,
     radius: Annotated[str | None, typer.Option(help="Curve radius, e.g. '300 m'")] = None,
-    superelevation: Annotated[str, typer.Option(help="Track cant angle")] = "0 rad",
+    superelevation: Annotated[str, typer.Option(
+        help="Track cant, angle or height: '3 deg', '6 in' (sin θ = h / 1.524 m)")] = "0 rad",
     cant_deficiency: Annotated[str | None, typer.Option(
-        help="Angle or height, e.g. '3 deg', '75 mm', '3 in'")] = None,
+        help="Angle or height, e.g. '3 deg', '75 mm', '3 in' (sin φd = h / 1.524 m)")] = None,
     speed: Annotated[str | None, typer.Option(help="e.g. '34 mph'")] = None,
     drive_torque: Annotated[str, typer.Option(help="Traction torque per wheelset")] = "0 N*m",
     buff_force: Annotated[str, typer.Option(help="Compressive coupler force")] = "0 N",
@@ -72,11 +58,11 @@ def curving_command(
         raise typer.BadParameter(f"curving runs the generic-truck vehicles (MIT App. H); there "
                                  f"is no curving model of a {spec.kind!r} spec",
                                  param_hint="PRESET_OR_SPEC_FILE")
+    curve = {name: value for name, value in (("degree_of_curve", degree_of_curve),
+                                             ("radius", radius)) if value is not None}
     try:
         condition = curving.CurveCondition(
-            degree_of_curve=degree_of_curve, radius=radius, superelevation=superelevation,
-            cant_deficiency=None if cant_deficiency is None else cant_deficiency_angle(
-                cant_deficiency, spec.wheelset.contact_half_distance),
+            **curve, superelevation=superelevation, cant_deficiency=cant_deficiency,
             speed=speed, drive_torque=drive_torque, buff_force=buff_force,
             coupler_distance=coupler_distance,
             misalignment=parse_assignments(misalignment or []), coupled=coupled)
@@ -89,21 +75,25 @@ def curving_command(
     if as_json:
         typer.echo(json.dumps(result.model_dump()))
         return
-    _print_summary(result, spec, units)
+    _print_summary(result, units)
 
 
-def _print_summary(result: CurvingResult, spec: VehicleSpec, units: Units) -> None:
+def _print_summary(result: CurvingResult, units: Units) -> None:
     """The curve in one system: radius and cant deficiency as a height in mm (SI), or
-    degree of curve and cant deficiency in inches (imperial). The height is h = 2a·sin φ_d
-    over the contact-point spacing 2a of the spec's wheelset."""
-    height = 2 * spec.wheelset.contact_half_distance * math.sin(result.cant_deficiency)
+    degree of curve and cant deficiency in inches (imperial). The height is h = 2b0·sin φ_d
+    over the track's contact-point distance 2b0, as the input is converted."""
+    from solver.curving.condition import TRACK_CONTACT_DISTANCE
+
+    si = units is Units.si
+    height = TRACK_CONTACT_DISTANCE * math.sin(result.cant_deficiency)
     speed = quantity(result.speed, "m/s", units, ".1f")
-    if units is Units.si:
+    deficiency = quantity(height, "m", units, ".1f" if si else ".2f", unit="mm" if si else "in")
+    if result.radius is None:
+        curve = "tangent track"
+    elif si:
         curve = f"R = {result.radius:.1f} m"
-        deficiency = quantity(height, "m", units, ".1f", unit="mm")
     else:
         curve = f"{result.degree_of_curve:.2f}° curve"
-        deficiency = quantity(height, "m", units, ".2f", unit="in")
     echo(f"{curve} at {speed}, cant deficiency {deficiency}")
     print_table(_trucks_columns(units), (
         [t.position, t.flanging_wheel_work, t.total_work, t.wheelsets[0].angle_of_attack,

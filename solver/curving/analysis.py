@@ -198,7 +198,8 @@ def analyze(spec: VehicleSpec, *, degree_of_curve: float | None = None,
     trucks = [_truck_result(spec, condition, position, state, model.drive_torque)
               for position, state in zip(("front", "rear"), states)]
     return CurvingResult(
-        radius=condition.radius, degree_of_curve=condition.degree_of_curve,
+        radius=None if condition.tangent else condition.radius,
+        degree_of_curve=condition.degree_of_curve,
         cant_deficiency=condition.cant_deficiency, speed=condition.speed,
         flanging_wheel_work=trucks[0].flanging_wheel_work, total_work=trucks[0].total_work,
         trucks=trucks,

@@ -3,18 +3,64 @@ App. F and H): one definition used by the CLI, the service, its workers and the 
 
 from __future__ import annotations
 
-from typing import Any
+import math
+from typing import TYPE_CHECKING, Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, WithJsonSchema, model_validator
 
 from solver.stability.options import MAX_SPEED
-from solver.units import Quantity
+from solver.units import Quantity, to_si
 
 MAX_CURVE_RADIUS = 1e6
-"""Largest curve radius accepted, m (above, the track is straight for any vehicle)."""
+"""Largest curve radius accepted, m (above, the track is straight for any vehicle; tangent
+track is ``degree_of_curve: 0`` or ``radius: null``)."""
+
+TRACK_CONTACT_DISTANCE = 60 * 0.0254
+"""Contact-point distance 2b0 of the track over which a cant height is measured, m: 60 in
+(1.524 m), the US practice of the report's sources, in which the FRA's 3 in of unbalance is
+the φ_d < 0.05 g that the report quotes as the FRA limit (Sec. 4.3, Fig. 4.13, ref. [30])."""
+
+
+def cant_angle(value: Any) -> float:
+    """A cant or cant deficiency as an angle, rad: a number (rad), an angle ("3 deg") or a
+    height over the track's contact points ("75 mm", "3 in"), sin φ = h / 2b0 with
+    2b0 = :data:`TRACK_CONTACT_DISTANCE` (the rail heads' height difference over the
+    hypotenuse between the contact points)."""
+    if not isinstance(value, str):
+        return to_si(value, "rad")
+    try:
+        return to_si(value, "rad")
+    except ValueError:
+        pass
+    try:
+        height = to_si(value, "m")
+    except ValueError:
+        raise ValueError(f"{value!r} is neither an angle (rad, deg) nor a cant height (mm, in)"
+                         ) from None
+    if not abs(height) < TRACK_CONTACT_DISTANCE:
+        raise ValueError(f"a cant height of {value!r} is not below the contact-point distance "
+                         f"2b0 = {TRACK_CONTACT_DISTANCE} m")
+    return math.asin(height / TRACK_CONTACT_DISTANCE)
+
+
+if TYPE_CHECKING:  # to mypy the field types are the floats they validate to
+    Length = float
+    Angle = float
+    Speed = float
+    Torque = float
+    Force = float
+    CantAngle = float
+else:
+    Length, Angle, Speed = Quantity("m"), Quantity("rad"), Quantity("m/s")
+    Torque, Force = Quantity("N*m"), Quantity("N")
+    CantAngle = Annotated[float, BeforeValidator(cant_angle), WithJsonSchema({
+        "anyOf": [{"type": "number"}, {"type": "string"}],
+        "description": "SI value in rad, or an angle (\"3 deg\") or a cant height (\"3 in\", "
+                       "\"75 mm\") with sin φ = h / 2b0, 2b0 = 1.524 m (60 in)",
+        "x-unit": "rad"})]
 
 CONDITION_AXES = {
-    "degree_of_curve": "degree",
+    "degree_of_curve": "deg",
     "radius": "m",
     "superelevation": "rad",
     "speed": "m/s",
@@ -32,13 +78,13 @@ class Misalignment(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    lead_lateral: Quantity("m") = Field(  # type: ignore[valid-type]
+    lead_lateral: Length = Field(
         default=0.0, ge=-0.05, le=0.05, description="Lead wheelset lateral offset y1m, m")
-    lead_yaw: Quantity("rad") = Field(  # type: ignore[valid-type]
+    lead_yaw: Angle = Field(
         default=0.0, ge=-0.05, le=0.05, description="Lead wheelset yaw offset ψ1m, rad")
-    trailing_lateral: Quantity("m") = Field(  # type: ignore[valid-type]
+    trailing_lateral: Length = Field(
         default=0.0, ge=-0.05, le=0.05, description="Trailing wheelset lateral offset y2m, m")
-    trailing_yaw: Quantity("rad") = Field(  # type: ignore[valid-type]
+    trailing_yaw: Angle = Field(
         default=0.0, ge=-0.05, le=0.05, description="Trailing wheelset yaw offset ψ2m, rad")
 
     def as_tuple(self) -> tuple[float, float, float, float]:
@@ -46,30 +92,40 @@ class Misalignment(BaseModel):
 
 
 class CurveCondition(BaseModel):
-    """The curve by degree or radius, the condition by speed or cant deficiency (neither:
-    balanced running), and the loads on the vehicle."""
+    """The curve by degree or radius (tangent track: ``degree_of_curve: 0`` or ``radius:
+    null``), the condition by speed or cant deficiency (neither: balanced running), and the
+    loads on the vehicle."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     degree_of_curve: float | None = Field(
-        default=None, gt=0, lt=180, description="Degree of curve D = 2·asin(50 ft / R), deg")
-    radius: Quantity("m") | None = Field(  # type: ignore[valid-type]
+        default=None, ge=0, lt=180,
+        description="Degree of curve D = 2·asin(50 ft / R), deg; 0: tangent track")
+    radius: Length | None = Field(
         default=None, gt=0, le=MAX_CURVE_RADIUS,
-        description="Curve radius instead of a degree of curve, m (at most 1e6)")
-    superelevation: Quantity("rad") = Field(  # type: ignore[valid-type]
-        default=0.0, ge=0, lt=0.5, description="Track cant angle θ, rad (e.g. \"3 deg\")")
-    speed: Quantity("m/s") | None = Field(  # type: ignore[valid-type]
-        default=None, ge=0, le=MAX_SPEED, description="Running speed, m/s (at most 300)")
-    cant_deficiency: Quantity("rad") | None = Field(  # type: ignore[valid-type]
-        default=None, gt=-0.5, lt=0.5, description="Cant deficiency φd instead of a speed, rad")
-    drive_torque: Quantity("N*m") = Field(  # type: ignore[valid-type]
+        description="Curve radius instead of a degree of curve, m (at most 1e6); null without "
+                    "a degree of curve: tangent track")
+    superelevation: CantAngle = Field(
+        default=0.0, ge=0, lt=0.5,
+        description="Track cant θ, rad: an angle (\"3 deg\") or a height (\"3 in\"), "
+                    "sin θ = h / 2b0 over the track's contact-point distance 2b0 = 1.524 m "
+                    "(60 in)")
+    speed: Speed | None = Field(
+        default=None, ge=0, le=MAX_SPEED,
+        description="Running speed, m/s (at most 300); needed on tangent track")
+    cant_deficiency: CantAngle | None = Field(
+        default=None, gt=-0.5, lt=0.5,
+        description="Cant deficiency φd instead of a speed, rad: an angle (\"2 deg\") or a "
+                    "height (\"3 in\"), sin φd = h / 2b0 over the track's contact-point "
+                    "distance 2b0 = 1.524 m (60 in)")
+    drive_torque: Torque = Field(
         default=0.0, gt=-1e6, lt=1e6,
         description="Traction (+) or braking (-) torque on every wheelset, N·m")
-    buff_force: Quantity("N") = Field(  # type: ignore[valid-type]
+    buff_force: Force = Field(
         default=0.0, gt=-1e7, lt=1e7,
         description="Compressive (+) coupler force at each carbody end, N (pushes the ends "
                     "outwards by F·L_c/R)")
-    coupler_distance: Quantity("m") | None = Field(  # type: ignore[valid-type]
+    coupler_distance: Length | None = Field(
         default=None, gt=0, lt=50,
         description="Coupler pivot distance L_c from the carbody centre, m; null: 1.25 × the "
                     "truck-centre half distance")
@@ -79,13 +135,31 @@ class CurveCondition(BaseModel):
         default=False, description="Iterate the front/rear coupling through the carbody "
                                    "(App. H-1..H-3) instead of decoupled half-carbody models")
 
+    @model_validator(mode="before")
+    @classmethod
+    def _null_radius_is_tangent_track(cls, data: Any) -> Any:
+        """``radius: null`` given without a degree of curve is tangent track (D = 0)."""
+        if (isinstance(data, dict) and "radius" in data and data["radius"] is None
+                and data.get("degree_of_curve") is None):
+            return {**data, "degree_of_curve": 0.0}
+        return data
+
     @model_validator(mode="after")
     def _one_curve_one_condition(self) -> CurveCondition:
         if (self.degree_of_curve is None) == (self.radius is None):
-            raise ValueError("give exactly one of degree_of_curve and radius")
+            raise ValueError("give exactly one of degree_of_curve and radius (tangent track: "
+                             "degree_of_curve 0 or radius null)")
         if self.speed is not None and self.cant_deficiency is not None:
             raise ValueError("give speed or cant_deficiency, not both")
+        if self.tangent and self.speed is None:
+            raise ValueError("on tangent track give the speed (no speed balances a cant "
+                             "deficiency there)")
         return self
+
+    @property
+    def tangent(self) -> bool:
+        """Straight track (degree of curve 0)."""
+        return self.degree_of_curve == 0
 
     def at(self, changes: dict[str, float]) -> CurveCondition:
         """The condition with some of :data:`CONDITION_AXES` replaced (a study point); a

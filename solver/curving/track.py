@@ -33,7 +33,8 @@ def degree_from_radius(radius: float) -> float:
 
 @dataclass(frozen=True)
 class Curve:
-    """Steady curving condition: radius R (m), cant deficiency φ_d (rad), speed V (m/s)."""
+    """Steady curving condition: radius R (m, ``math.inf`` on tangent track), cant
+    deficiency φ_d (rad), speed V (m/s)."""
 
     radius: float
     cant_deficiency: float
@@ -48,6 +49,11 @@ class Curve:
     def degree_of_curve(self) -> float:
         return degree_from_radius(self.radius)
 
+    @property
+    def tangent(self) -> bool:
+        """Straight track (R = ∞)."""
+        return math.isinf(self.radius)
+
 
 def curve(*, degree_of_curve: float | None = None, radius: float | None = None,
           superelevation: float = 0.0, cant_deficiency: float | None = None,
@@ -56,18 +62,25 @@ def curve(*, degree_of_curve: float | None = None, radius: float | None = None,
 
     ``superelevation`` is the track cant angle θ (rad). With ``speed`` the cant deficiency
     follows as atan(V²/(gR)) - θ; with ``cant_deficiency`` the speed is the one that gives
-    it (balanced speed when φ_d = 0). Neither: balanced running.
+    it (balanced speed when φ_d = 0). Neither: balanced running. ``degree_of_curve=0`` is
+    tangent track (R = ∞, φ_d = -θ), which needs the ``speed``.
     """
     if (degree_of_curve is None) == (radius is None):
         raise ValueError("give exactly one of degree_of_curve and radius")
-    # degree_of_curve is not None when radius is None (exactly one is given, checked above)
-    r = radius_from_degree(cast(float, degree_of_curve)) if radius is None else radius
+    if degree_of_curve == 0:
+        r = math.inf
+    else:
+        # degree_of_curve is not None when radius is None (exactly one is given, checked above)
+        r = radius_from_degree(cast(float, degree_of_curve)) if radius is None else radius
     if r <= 0:
         raise ValueError("radius must be positive")
     if speed is not None and cant_deficiency is not None:
         raise ValueError("give cant_deficiency or speed, not both")
     if speed is not None:
         return Curve(r, math.atan(speed * speed / (GRAVITY * r)) - superelevation, speed)
+    if math.isinf(r):
+        raise ValueError("on tangent track give the speed (no speed balances a cant "
+                         "deficiency there)")
     phi_d = 0.0 if cant_deficiency is None else cant_deficiency
     total = phi_d + superelevation
     if total < 0:

@@ -268,13 +268,16 @@ class TruckCurving:
         guess before giving up. ``start`` (the scaled unknowns of a neighbouring
         equilibrium, :attr:`TruckState.unknowns`): Newton's method at the full curvature
         from there first (a warm start along a study axis); the continuation runs only if
-        that does not converge."""
+        that does not converge. On tangent track (zero curvature) the equilibrium is
+        solved directly from the centred and the flanging guess."""
         target = self.curve.curvature
         if start is not None and start.shape == (self.size,):
             solution, worst = self._newton(start, target)
             if worst < tolerance:
                 return self._checked(solution, target, 1)
         x, reached, steps = self.initial_guess(), 0.0, 0
+        if target == 0:  # tangent track: no continuation, a direct solve (misalignment)
+            x, steps = self._jump(x, target, tolerance, reached, steps)
         step = min(target, first_step)
         while reached < target * (1 - 1e-12):
             trial = min(target, reached + step)
