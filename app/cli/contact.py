@@ -55,7 +55,8 @@ def _amplitudes(texts: list[str] | None) -> tuple[float, ...]:
 AmplitudeOption = Annotated[list[str] | None, typer.Option(
     help="Wheelset amplitude for the equivalent conicity (repeatable; default 1..6 mm)")]
 PlotOption = Annotated[Path | None, typer.Option(
-    help="Write Δr(y), contact angles and tan γe(ŷ) to this PNG or SVG file")]
+    help="Write Δr(y), the left and right contact angles δ(y) and tan γe(ŷ) to this PNG or "
+         "SVG file")]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print the report as JSON (SI)")]
 UnitsOption = Annotated[Units, typer.Option(help="Units of the tables, CSV and plot text")]
 
@@ -144,10 +145,15 @@ def _function_rows(f: ContactFunctions) -> list[list[float]]:
 
 def conicity(
     delta_r: Annotated[Path, typer.Option(
-        "--delta-r", help="CSV of y and Δr = r_L - r_R (mm; a jump is two rows at one y)",
+        "--delta-r", help="CSV of y and Δr = r_L - r_R: 'field \\[unit]' headers as "
+                          "`raildyn contact --csv` writes (its y and Δr columns are read), "
+                          "or two columns in mm; a jump is two rows at one y "
+                          "(sample: examples/delta-r-s1002-uic60.csv)",
         exists=True, dir_okay=False)],
     amplitude: AmplitudeOption = None,
-    plot: PlotOption = None,
+    plot: Annotated[Path | None, typer.Option(
+        help="Write Δr(y) and tan γe(ŷ) (EN 15302 and harmonic) to this PNG or SVG file")
+    ] = None,
     units: UnitsOption = Units.si,
     as_json: JsonOption = False,
 ) -> None:
