@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import TYPE_CHECKING, cast
+from typing import TYPE_CHECKING, Any, cast
 
 import typer
 
@@ -15,9 +15,11 @@ if TYPE_CHECKING:  # app.vehicles is the service's; the command line needs only 
     from app.vehicles import Vehicle
 
 
-def parse_assignments(assignments: list[str]) -> dict[str, float | str]:
-    """``["a.b=1 lbf/ft", ...]`` -> ``{"a.b": "1 lbf/ft"}``; a bare number becomes a float."""
-    overrides: dict[str, float | str] = {}
+def parse_assignments(assignments: list[str]) -> dict[str, Any]:
+    """``["a.b=1 lbf/ft", ...]`` -> ``{"a.b": "1 lbf/ft"}``; a bare number becomes a float,
+    a JSON object (``wheel_rail.geometry={"source": "profiles", ...}``) or ``null`` its
+    value."""
+    overrides: dict[str, Any] = {}
     for item in assignments:
         field, sep, value = item.partition("=")
         if not sep or not field.strip():
@@ -26,7 +28,13 @@ def parse_assignments(assignments: list[str]) -> dict[str, float | str]:
     return overrides
 
 
-def _number_or_text(value: str) -> float | str:
+def _number_or_text(value: str) -> Any:
+    if value == "null" or value.startswith("{"):
+        try:
+            return json.loads(value)
+        except json.JSONDecodeError as exc:
+            raise typer.BadParameter(f"{value!r} is not JSON: {exc.msg}",
+                                     param_hint="--set") from None
     try:
         return float(value)
     except ValueError:

@@ -28,6 +28,7 @@ from solver.curving.truck import (
 )
 from solver.curving.wheelset import WheelsetContactModel, WheelsetState
 from solver.spec import SpecError, VehicleSpec
+from solver.spec.geometry import ProfilePair
 from solver.spec.vehicle import GRAVITY, WheelRail
 
 COUPLER_REACH = 1.25
@@ -48,7 +49,7 @@ def creep_coefficient_set(spec: VehicleSpec, table: ConstraintTable) -> CreepCoe
     coefficients (MIT Table 2.3) for every tread and flange patch; "hertz" computes them
     from the Hertz ellipse of each patch's profile curvatures (solver.contact.patches,
     Kalker's table), filling regions without a patch from the nearest y that has one; it
-    needs the profile pair (a contact table has no curvatures).
+    needs a profile pair (a contact table has no curvatures).
     """
     wr = spec.wheel_rail
     shape = table.rolling_radius.shape
@@ -57,10 +58,13 @@ def creep_coefficient_set(spec: VehicleSpec, table: ConstraintTable) -> CreepCoe
             values = np.array([getattr(wr.tread, name), getattr(wr.flange, name)])
             return np.broadcast_to(values, shape).copy()
     else:
-        if not wr.wheel_profile or not wr.rail_profile:
+        pair = ((wr.geometry.wheel, wr.geometry.rail) if isinstance(wr.geometry, ProfilePair)
+                else (wr.wheel_profile, wr.rail_profile))
+        if not pair[0] or not pair[1]:
             raise SpecError([("wheel_rail.creep_coefficient_source",
-                              "'hertz' needs wheel_rail.wheel_profile and rail_profile")])
-        profiles = pair_table(wr.wheel_profile, wr.rail_profile)
+                              "'hertz' needs a profile pair (wheel_rail.wheel_profile and "
+                              "rail_profile, or wheel_rail.geometry of source 'profiles')")])
+        profiles = pair_table(pair[0], pair[1])
         hertz = patches(profiles, table.y, wr.nominal_normal_load).creep
 
         def field(name: str) -> np.ndarray:

@@ -60,12 +60,14 @@ curving results are for (docs/validation.md, "Which car Chapter 4 curves")."""
 LOADED_SUFFIX = "-loaded"
 
 
-
 def _mit_pair(name: str, source: str, build: Callable[[bool], dict[str, Any]]
               ) -> list[Preset]:
-    """The unloaded preset and its loaded twin."""
+    """The unloaded preset and its loaded twin (which curves on the rebuilt geometry of its
+    wheel, :data:`solver.presets.mit.LOADED_GEOMETRY`)."""
+    wheels = name.rsplit("-", 1)[1]
     return [_mit(name, source, lambda: build(False)),
-            _mit(name + LOADED_SUFFIX, f"{source}; loaded car (Table 2.3 payload, 20,000 lb)",
+            _mit(name + LOADED_SUFFIX, f"{source}; loaded car (Table 2.3 payload, 20,000 lb); "
+                                       f"{mit.loaded_geometry_note(wheels)}",
                  lambda: build(True))]
 
 

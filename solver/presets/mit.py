@@ -57,6 +57,39 @@ WHEEL_RAIL: dict[str, dict[str, Any]] = {
     },
 }
 
+LOADED_GEOMETRY: dict[str, dict[str, Any]] = {
+    "heumann": {"source": "table", "builtin": "mit-heumann"},
+}
+"""Contact geometry the loaded twin of a wheel curves on: the report's geometry rebuilt
+from its statements (solver.contact.mit_tables; docs/validation.md, "The MIT geometry
+rebuilt"), the one the Chapter 4 comparisons validate. The new wheel's rebuilt table
+(mit-new-aar-1-20) is its profile pair's own, so the new wheel keeps the pair."""
+
+PROFILE_PAIR_OVERRIDE = ('wheel_rail.geometry={"source": "profiles", "wheel": "%s", '
+                         '"rail": "worn-rail"}')
+"""The one override (``--set``) that puts a loaded twin back on its profile pair."""
+
+
+def loaded_geometry_note(wheels: str) -> str:
+    """What a loaded twin's source line says about the geometry it curves on."""
+    wheel = WHEEL_RAIL[wheels]["wheel_profile"]
+    if wheels not in LOADED_GEOMETRY:
+        return (f"curves on the {wheel}/worn-rail profile pair (the rebuilt "
+                f"mit-new-aar-1-20 table is that pair's own)")
+    return (f"curves on the rebuilt {LOADED_GEOMETRY[wheels]['builtin']} table; the profile "
+            f"pair: --set '{PROFILE_PAIR_OVERRIDE % wheel}'")
+
+
+def wheel_rail(wheels: str, loaded: bool) -> dict[str, Any]:
+    """``wheel_rail`` of a Table 2.3 wheel: its profile pair, or for a loaded twin the
+    geometry of :data:`LOADED_GEOMETRY`."""
+    values = WHEEL_RAIL[wheels]
+    if not loaded or wheels not in LOADED_GEOMETRY:
+        return values
+    return {**{k: v for k, v in values.items() if k not in ("wheel_profile", "rail_profile")},
+            "geometry": LOADED_GEOMETRY[wheels]}
+
+
 GEOMETRY = {
     "rolling_radius": "1.167 ft",
     "contact_half_distance": "2.32 ft",
@@ -131,7 +164,8 @@ def mit_vehicle(truck: str, wheels: str, kpx: float, cpx: float,
                 kb2: float = 0.0, ks2: float = 0.0, forced: bool = False,
                 loaded: bool = False) -> dict[str, Any]:
     """Spec dictionary of a Table 2.3 vehicle; ``truck`` is 'conventional' or 'radial';
-    ``loaded`` adds the passenger payload (:func:`payload`)."""
+    ``loaded`` adds the passenger payload (:func:`payload`) and takes the loaded twin's
+    contact geometry (:func:`wheel_rail`)."""
     g = GEOMETRY
     spec: dict[str, Any] = {
         "carbody": {
@@ -181,7 +215,7 @@ def mit_vehicle(truck: str, wheels: str, kpx: float, cpx: float,
             "bending_stiffness": f"{kb2!r} lbf*ft/rad",
             "shear_stiffness": f"{ks2!r} lbf/ft",
         },
-        "wheel_rail": WHEEL_RAIL[wheels],
+        "wheel_rail": wheel_rail(wheels, loaded),
     }
     if forced:
         spec["steering"] = {

@@ -47,7 +47,9 @@ class SpecModel(BaseModel):
         ``spec.with_overrides({"primary.longitudinal_stiffness": "1.08e5 lbf/ft"})``.
         With ``hold_damping_ratio`` a stiffness listed in ``damping_pairs`` carries its
         parallel damper along at a constant damping/stiffness ratio (Section 3.1 of the
-        MIT report). Unknown paths and invalid values raise :class:`SpecError`.
+        MIT report). A group of fields is replaced whole by an object (``{"wheel_rail.
+        geometry": {"source": "profiles", ...}}``). Unknown paths and invalid values raise
+        :class:`SpecError`.
         """
         data = self.model_dump()
         for path, value in overrides.items():
@@ -81,8 +83,9 @@ def _set_path(data: dict[str, Any], path: str, value: Any) -> None:
             where = ".".join(parts[:depth]) or "the spec"
             raise SpecError([(path, f"no such field; fields of {where}: {known}")])
         if depth == len(parts) - 1:
-            if isinstance(node[part], dict):
-                raise SpecError([(path, "is a group of fields; set one of its fields")])
+            if isinstance(node[part], dict) and not isinstance(value, dict):
+                raise SpecError([(path, "is a group of fields; set one of its fields or "
+                                        "give the whole group as an object")])
             node[part] = value
         else:
             node = node[part]

@@ -19,6 +19,7 @@ from functools import cache
 import numpy as np
 
 from solver import curving, presets
+from solver.presets import mit
 from solver.curving import CurvingConvergenceError, CurvingResult
 
 FT_LB_PER_FT = 4.4482216152605
@@ -51,10 +52,11 @@ REBUILT = {"new": "mit-new-aar-1-20", "heumann": "mit-heumann"}
 
 def geometry_overrides(preset: str, geometry: str) -> dict:
     """Overrides that put ``preset`` on the rebuilt table of its wheel (``geometry`` =
-    'rebuilt') or leave it on its profile pair ('profiles')."""
-    if geometry == "profiles":
-        return {}
+    'rebuilt', the default of the loaded Heumann twins) or on its profile pair ('profiles')."""
     wheels = next(w for w in REBUILT if f"-{w}" in preset)
+    if geometry == "profiles":
+        return {"wheel_rail.geometry": None, "wheel_rail.rail_profile": "worn-rail",
+                "wheel_rail.wheel_profile": mit.WHEEL_RAIL[wheels]["wheel_profile"]}
     return {"wheel_rail.wheel_profile": None, "wheel_rail.rail_profile": None,
             "wheel_rail.geometry": {"source": "table", "builtin": REBUILT[wheels]}}
 

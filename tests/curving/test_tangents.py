@@ -98,7 +98,9 @@ def test_flexible_rails_and_drive_torque():
 
 def test_heumann_wheels_with_hertz_coefficients_varying_along_y():
     model = _model("mit-conventional-heumann-loaded",
-                   {"wheel_rail.creep_coefficient_source": "hertz"}, degree=5.0)
+                   {"wheel_rail.creep_coefficient_source": "hertz", "wheel_rail.geometry": {
+                       "source": "profiles", "wheel": "heumann", "rail": "worn-rail"}},
+                   degree=5.0)
     coefficients = model.coefficients.f11[:, 0, 0]
     assert np.ptp(coefficients) > 0.05 * coefficients.mean()
     _assert_matches(model, _point(model, 6.37e-3, (0.3, 0.04)), KAPPA / 2)
