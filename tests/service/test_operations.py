@@ -72,11 +72,19 @@ def test_raildyn_db_downgrade_and_current(tmp_path):
     assert "base (no tables)" in _run([*cli, "current", "--database-url", url]).stdout
     _run([*cli, "upgrade", "--database-url", url])
     assert "jobs" in _tables(url)
-    out = _run([*cli, "downgrade", "--revision", "base", "--database-url", url]).stdout
+    head = _run([*cli, "current", "--database-url", url]).stdout
+    one_back = _run([*cli, "downgrade", "-1", "--database-url", url]).stdout  # relative
+    assert "is at revision" in one_back and one_back != head
+    out = _run([*cli, "downgrade", "base", "--database-url", url]).stdout  # alembic's form
     assert "base (no tables)" in out and "jobs" not in _tables(url)
-    refused = subprocess.run([*cli, "upgrade", "--revision", "base", "--database-url", url],
+    refused = subprocess.run([*cli, "upgrade", "base", "--database-url", url],
                              cwd=ROOT, capture_output=True, text=True)
     assert refused.returncode == 2 and "downgrade" in refused.stderr
+    for command in ("upgrade", "downgrade"):
+        unknown = subprocess.run([*cli, command, "nonsense", "--database-url", url],
+                                 cwd=ROOT, capture_output=True, text=True)
+        assert unknown.returncode == 2 and unknown.stderr.strip().splitlines() == [
+            f"raildyn db {command}: Can't locate revision identified by 'nonsense'"]
 
 
 @pytest.mark.slow
