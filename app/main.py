@@ -21,9 +21,12 @@ from app.settings import Settings
 from app.studies.endpoints import router as studies_router
 
 DESCRIPTION = """\
-Linear hunting stability (and, when its core lands, steady-state curving) of rail vehicles
-as a service. Submit an analysis or a parameter study, get 202 and a Location, poll it.
-Numbers are SI; request fields also accept strings with units ("1.35e5 lbf/ft", "120 mph").
+Hunting stability (linear models of the MIT report and Garg & Dukkipati ch. 7, the freight
+wagon's nonlinear critical speed), steady-state curving (MIT report Ch. 4, App. F-H) and
+wheel/rail contact (equivalent conicity EN 15302) of rail vehicles as a service. Submit an
+analysis or a parameter study, get 202 and a Location, poll it; presets name the report's
+vehicles. Numbers are SI; request fields also accept strings with units ("1.35e5 lbf/ft",
+"120 mph", a cant deficiency "3 in").
 Errors are RFC 9457 problem+json. When the server sets RAILDYN_API_TOKEN every endpoint except
 /health needs `Authorization: Bearer <token>`.
 """

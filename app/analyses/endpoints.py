@@ -17,6 +17,7 @@ from app.analyses.schemas import (
 )
 from app.api.deps import DatabaseDep, SettingsDep
 from app.api.problems import responses
+from app.deprecation import FlatFormRequest, mark_deprecated
 from app.errors import Conflict, NotFound
 from app.plots.analysis import analysis_plots
 from app.plots.render import IMAGE_RESPONSE, MEDIA_TYPES, ImageFormat, render
@@ -31,8 +32,9 @@ CURSOR_PATTERN = "^an_[0-9a-f]{22}$"
 """Cursors are analysis ids (see app.db.tables.new_id)."""
 
 
-def _accepted(response: Response, out: AnalysisOut) -> AnalysisOut:
+def _accepted(response: Response, body: FlatFormRequest, out: AnalysisOut) -> AnalysisOut:
     response.headers["Location"] = f"/analyses/{out.id}"
+    mark_deprecated(response, body)
     return out
 
 
@@ -41,14 +43,14 @@ def submit_stability(body: StabilityRequest, response: Response, db: DatabaseDep
                      settings: SettingsDep) -> AnalysisOut:
     """Queue a hunting-stability analysis (linear, or the freight wagon's nonlinear critical
     speed); poll the Location for the result."""
-    return _accepted(response, service.submit(db, settings, body))
+    return _accepted(response, body, service.submit(db, settings, body))
 
 
 @router.post("/curving", status_code=202, responses=SUBMIT)
 def submit_curving(body: CurvingRequest, response: Response, db: DatabaseDep,
                    settings: SettingsDep) -> AnalysisOut:
     """Queue a steady-state curving analysis; poll the Location for the result."""
-    return _accepted(response, service.submit(db, settings, body))
+    return _accepted(response, body, service.submit(db, settings, body))
 
 
 @router.get("", responses=responses(401, 422))

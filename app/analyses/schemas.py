@@ -5,8 +5,9 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, Field, model_validator
+from pydantic import BaseModel, Field
 
+from app.deprecation import FlatFormRequest
 from app.plots.schemas import PlotLink
 from app.vehicles import VehicleInput
 from solver.curving.condition import CurveCondition
@@ -48,7 +49,7 @@ def nest_flat_options(kind: str, body: Any) -> Any:
     return {**{k: v for k, v in body.items() if k not in flat}, "options": options}
 
 
-class StabilityRequest(VehicleInput):
+class StabilityRequest(VehicleInput, FlatFormRequest):
     """POST /analyses/stability: a vehicle and the stability options."""
 
     options: StabilityOptions = Field(
@@ -56,20 +57,18 @@ class StabilityRequest(VehicleInput):
         description="Linear (method linear, the default: model, truck, speed grid) or "
                     "nonlinear (method nonlinear: the freight wagon's ramp-down) options")
 
-    @model_validator(mode="before")
     @classmethod
-    def _flat_form(cls, body: Any) -> Any:
+    def nested(cls, body: Any) -> Any:
         return nest_flat_options("stability", body)
 
 
-class CurvingRequest(VehicleInput):
+class CurvingRequest(VehicleInput, FlatFormRequest):
     """POST /analyses/curving: a vehicle, the curve and the running condition."""
 
     options: CurveCondition = Field(description="The curve and running condition")
 
-    @model_validator(mode="before")
     @classmethod
-    def _flat_form(cls, body: Any) -> Any:
+    def nested(cls, body: Any) -> Any:
         return nest_flat_options("curving", body)
 
 

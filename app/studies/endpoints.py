@@ -9,6 +9,7 @@ from fastapi.responses import StreamingResponse
 
 from app.api.deps import DatabaseDep, SettingsDep
 from app.api.problems import responses
+from app.deprecation import mark_deprecated
 from app.errors import Conflict
 from app.plots.render import IMAGE_RESPONSE, MEDIA_TYPES, ImageFormat, render
 from app.plots.schemas import PlotLink
@@ -33,6 +34,7 @@ def submit_study(body: StudyRequest, response: Response, db: DatabaseDep,
     """Queue a parameter study: every point of the axes, in chunks run by the workers."""
     out = service.submit(db, settings, body)
     response.headers["Location"] = f"/studies/{out.id}"
+    mark_deprecated(response, body)
     return out
 
 

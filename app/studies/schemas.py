@@ -8,6 +8,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from app.analyses.schemas import Status
+from app.deprecation import FlatFormRequest
 from app.plots.schemas import PlotLink
 from app.vehicles import Override, VehicleInput
 from solver.studies import StudyOptions, check
@@ -45,7 +46,7 @@ class Axis(BaseModel):
         return self
 
 
-class StudyRequest(BaseModel):
+class StudyRequest(FlatFormRequest):
     """POST /studies: a base vehicle, the axes, and how they combine."""
 
     model_config = ConfigDict(extra="forbid")
@@ -61,9 +62,8 @@ class StudyRequest(BaseModel):
     options: StudyOptions = Field(default_factory=StudyOptions,
                                   description="Options applied at every point")
 
-    @model_validator(mode="before")
     @classmethod
-    def _flat_form(cls, body: Any) -> Any:
+    def nested(cls, body: Any) -> Any:
         return nest_flat_study_options(body)
 
     @model_validator(mode="after")
