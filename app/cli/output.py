@@ -54,7 +54,11 @@ class Column:
         shown = self.value(value, units)
         if shown is None:
             return "-"
-        return format(shown, self.digits) if isinstance(shown, float) else str(shown)
+        if not isinstance(shown, float):
+            return str(shown)
+        from app.plots.units import number
+
+        return number(shown, self.digits)
 
 
 def print_table(columns: list[Column], rows: Iterable[list[Any]], units: Units,

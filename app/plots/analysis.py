@@ -18,7 +18,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from app.plots.render import Plot, new_figure, unique_legend
-from app.plots.units import ANGLE, FORCE, LENGTH, SMALL_ANGLE, SPEED, WORK, UnitSystem
+from app.plots.units import ANGLE, FORCE, LENGTH, SMALL_ANGLE, SPEED, WORK, UnitSystem, number
 from solver.curving.result import CurvingResult
 from solver.nonlinear.result import CoexistingHunting, NonlinearCriticalSpeed
 from solver.stability.result import ModeComponent, StabilityResult, TrackedMode
@@ -145,7 +145,8 @@ def mode_shape(result: StabilityResult, units: UnitSystem = "si") -> Figure:
           f"angular amplitude [{SMALL_ANGLE.label(units)}]")
     name = _critical_mode(result) if result.critical_speed is not None else None
     fig.suptitle(f"{name or 'least-damped mode'} at {SPEED(result.mode_speed, units):.1f} "
-                 f"{SPEED.label(units)}: {mode.frequency:.2f} Hz, ζ = {mode.damping_ratio:.3f} "
+                 f"{SPEED.label(units)}: {mode.frequency:.2f} Hz, "
+                 f"ζ = {number(mode.damping_ratio, '.3f')} "
                  f"(scaled to {unit_length:.0f} {LENGTH.label(units)} largest lateral)",
                  fontsize=10)
     return fig

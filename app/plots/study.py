@@ -20,7 +20,16 @@ from matplotlib.figure import Figure
 
 from app.plots.labels import field_name
 from app.plots.render import Plot, new_figure
-from app.plots.units import SPEED, WORK, UnitSystem, convert, display_unit, engineering, pretty
+from app.plots.units import (
+    SPEED,
+    WORK,
+    UnitSystem,
+    convert,
+    display_unit,
+    engineering,
+    number,
+    pretty,
+)
 
 OUTPUTS = {
     "critical_speed": ("critical speed", SPEED),
@@ -63,8 +72,10 @@ class Axis:
         return f"{field_name(self.field.path)} [{self.unit}]"
 
     def value_label(self, value: float) -> str:
-        """'primary longitudinal stiffness k_px = 4.38 MN/m' (a legend entry)."""
-        return f"{field_name(self.field.path)} = {float(self(value)):.4g} {self.unit}"
+        """'primary longitudinal stiffness k_px = 4.38 MN/m' (a legend entry; no unit for a
+        dimensionless field: 'conicity λ = 0.05')."""
+        shown = f"{field_name(self.field.path)} = {number(float(self(value)), '.4g')}"
+        return shown if self.unit == "-" else f"{shown} {self.unit}"
 
     def apply(self, ax: Axes, which: Literal["x", "y"] = "x") -> None:
         """Label the matplotlib axis; log scale for log-spaced values, never an offset."""

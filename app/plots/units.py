@@ -42,6 +42,7 @@ DISPLAY: dict[str, tuple[str, str]] = {
     "s": ("s", "s"),
     "1": ("1", "1"),
     "dimensionless": ("1", "1"),
+    "deg": ("deg", "deg"),
 }
 """Display unit of each SI unit, per system."""
 
@@ -60,11 +61,25 @@ def convert(value: npt.ArrayLike, si_unit: str, system: UnitSystem,
     return np.asarray(value, dtype=float) * factor
 
 
+DIMENSIONLESS = ("1", "dimensionless", "-")
+"""How a dimensionless unit may come (SI unit strings, pint's name); it is shown as '-'."""
+
+
 def pretty(unit: str) -> str:
-    """An axis or table label for a display unit: squares as ², products with ·, '1' as '-'."""
-    if unit == "1":
+    """An axis or table label for a display unit: squares as ², products with ·, a
+    dimensionless unit as '-'."""
+    if unit in DIMENSIONLESS:
         return "-"
     return unit.replace("**2", "²").replace("^2", "²").replace("*", "·")
+
+
+def number(value: float, spec: str) -> str:
+    """``format(value, spec)`` with a negative zero written as zero ('-0.000' → '0.000': a
+    damping ratio of -2e-5 at the critical speed rounds to 0, not to a signed 0)."""
+    text = format(value, spec)
+    if text.startswith("-") and float(text) == 0:
+        return text[1:]
+    return text
 
 
 SI_PREFIXES = ((1e9, "G"), (1e6, "M"), (1e3, "k"))

@@ -5,7 +5,14 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    SerializerFunctionWrapHandler,
+    model_serializer,
+    model_validator,
+)
 
 from app.analyses.schemas import Status
 from app.deprecation import FlatFormRequest
@@ -157,6 +164,18 @@ class ResultRow(BaseModel):
         default=None, description="Target: solved field value (SI unit of the field); null "
                                   "when the target is not reachable in the bracket")
     error: str | None = Field(description="Why this point failed, if it did")
+
+    # Left without a return annotation (hence the ignore): pydantic keeps the model's schema.
+    @model_serializer(mode="wrap")
+    def _only_given_outputs(self, handler: SerializerFunctionWrapHandler):  # type: ignore[no-untyped-def]
+        """Only the outputs the row was given (its study kind's, app.studies.service), not
+        null fields of the other kinds."""
+        data = handler(self)
+        return {k: v for k, v in data.items() if k in ROW_KEYS or k in self.model_fields_set}
+
+
+ROW_KEYS = {"index", "point", "error"}
+"""The fields every result row carries, whatever its study's kind."""
 
 
 class StudyOut(BaseModel):

@@ -217,16 +217,22 @@ def _page(session: Session, study_id: str, offset: int,
     return iter(session.scalars(query.execution_options(yield_per=1000)))
 
 
-def result_row(point: StudyPoint) -> ResultRow:
+def result_row(point: StudyPoint, outputs: list[str]) -> ResultRow:
+    """The row of a point with exactly the ``outputs`` of its study's table kind (null where
+    the point has none, e.g. it failed)."""
     return ResultRow.model_validate(
-        {**point.outputs, "index": point.index, "point": point.point, "error": point.error})
+        {**{name: point.outputs.get(name) for name in outputs}, "index": point.index,
+         "point": point.point, "error": point.error})
 
 
 def to_out(session: Session, study: Study, offset: int = 0, limit: int | None = None) -> StudyOut:
     """The API view: status from the chunks, progress and ETA counted in SQL, one page."""
     finished, failed = _counts(session, study.id)
     state = status(_states(session, study.id))
-    page = [] if limit == 0 else [result_row(p) for p in _page(session, study.id, offset, limit)]
+    outputs = [name for name, _ in OUTPUTS[table_kind(
+        study.kind, StudyOptions.model_validate(study.options))]]
+    page = [] if limit == 0 else [result_row(p, outputs)
+                                  for p in _page(session, study.id, offset, limit)]
     return StudyOut.model_validate({
         "id": study.id, "kind": study.kind, "status": state,
         "created_at": datetime.fromtimestamp(study.created_at, UTC), "combine": study.combine,

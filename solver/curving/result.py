@@ -75,7 +75,7 @@ class CurvingResult(BaseModel):
     type: Literal["curving"] = Field(default="curving", description="Result type (discriminator)")
 
     radius: float | None = Field(description="Curve radius, m; null on tangent track")
-    degree_of_curve: float = Field(description="D = 2 asin(50 ft / R), degrees")
+    degree_of_curve: float = Field(description="D = 2 asin(50 ft / R), deg; 0 on tangent track")
     cant_deficiency: float = Field(description="φ_d, rad")
     speed: float = Field(description="Forward speed, m/s")
     flanging_wheel_work: float = Field(description="Front truck flanging-wheel work, N")

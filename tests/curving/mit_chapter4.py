@@ -19,8 +19,8 @@ from functools import cache
 import numpy as np
 
 from solver import curving, presets
-from solver.presets import mit
 from solver.curving import CurvingConvergenceError, CurvingResult
+from solver.presets import mit
 
 FT_LB_PER_FT = 4.4482216152605
 LBF = 4.4482216152605

@@ -29,7 +29,7 @@ def test_sweep_with_groups(grid_rows, units):
     assert len(fig.axes[0].lines) == 2
     expected = {"si": "[MN/m]", "imperial": "[kip/ft]"}[units]
     assert fig.axes[0].get_xlabel() == f"primary longitudinal stiffness k_px {expected}"
-    assert fig.axes[0].get_legend().get_texts()[0].get_text() == "wheel/rail conicity λ = 0.05 -"
+    assert fig.axes[0].get_legend().get_texts()[0].get_text() == "wheel/rail conicity λ = 0.05"
     assert render(fig, "png").startswith(b"\x89PNG")
     assert fig.axes[0].xaxis.get_major_formatter().get_offset() == ""
 

@@ -2,15 +2,13 @@
 
 import * as api from "./api.js";
 import { $, el, facts, itemId, keepLoading, plotFigure, showProblem, status } from "./dom.js";
-import { format, timestamp, unitSystem } from "./format.js";
+import { format, optionsText, timestamp, unitSystem } from "./format.js";
 
 const POLL_SECONDS = 1;
 const analysisId = itemId();
 
 function showFacts(analysis) {
-  const options = Object.entries(analysis.options)
-    .filter(([, value]) => value != null)
-    .map(([name, value]) => `${name}=${typeof value === "object" ? JSON.stringify(value) : value}`);
+  const options = optionsText(analysis.options);
   $("#facts").replaceChildren(facts([
     ["Kind", analysis.kind], ["Preset", analysis.preset || "spec"],
     ["Options", options.join(", ") || "defaults"],

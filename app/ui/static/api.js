@@ -182,6 +182,20 @@ export function progress(study) {
   return { done: p.done, failed: p.failed, total: p.total, secondsLeft: p.seconds_left };
 }
 
+const CURVE_AXES = new Set(["curve.degree_of_curve", "curve.radius"]);
+
+/** The curve of a study's points as [quantity kind, value] (format.js; "text" for words):
+ * the axis that varies it when there is one (it overrides options.curving), tangent track,
+ * the degree of curve or the radius; null for a study without curving. */
+export function studyCurve(study) {
+  const c = study.options && study.options.curving;
+  if (!c) return null;
+  const axis = study.axes.find((a) => CURVE_AXES.has(a.field));
+  if (axis) return ["text", `varied by the ${axis.field} axis`];
+  if (c.degree_of_curve === 0) return ["text", "tangent track"];
+  return c.degree_of_curve != null ? ["degrees", c.degree_of_curve] : ["length", c.radius];
+}
+
 /** Varied fields of a study (list summary or full study). */
 export const studyFields = (study) => study.fields || study.axes.map((a) => a.field);
 

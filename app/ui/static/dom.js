@@ -43,12 +43,12 @@ export function clearNotice() {
 
 /** A plot fetched with the token: a figure with the image, or nothing when the API says the
  * item has no such plot (409/404). */
-export async function plotFigure(path, name, description = `${name} plot`) {
+export async function plotFigure(path, name, title = `${name} plot`) {
   try {
     const url = URL.createObjectURL(await blob(path));
     return el("figure", { class: "plot", "data-plot": name, "data-source": path },
-              el("img", { src: url, alt: description, title: description }),
-              el("figcaption", {}, name));
+              el("img", { src: url, alt: title, title }),
+              el("figcaption", {}, title));
   } catch (error) {
     if (error instanceof ApiError && (error.status === 409 || error.status === 404)) return null;
     throw error;

@@ -41,8 +41,25 @@ export function format(kind, value, system = unitSystem()) {
   return FORMATS[kind][system](value);
 }
 
-/** A value with an explicit SI unit string from the API (axes): "1.46e+6 N/m". */
-export const withUnit = (value, unit) => `${digits(value, 4)} ${unit === "1" ? "" : unit}`.trim();
+const DIMENSIONLESS = new Set(["1", "dimensionless", "-", ""]);
+
+/** A unit as a label: a dimensionless one is "-" (as in the plots, tables and CSV headers). */
+export const unitLabel = (unit) => (DIMENSIONLESS.has(unit) ? "-" : unit);
+
+/** A value with an explicit SI unit string from the API (axes): "1.46e+6 N/m"; no unit for a
+ * dimensionless value. */
+export const withUnit = (value, unit) =>
+  `${digits(value, 4)} ${unitLabel(unit) === "-" ? "" : unit}`.trim();
+
+/** Options as "name=value" text: nested groups (misalignment) as dotted names with only their
+ * non-zero entries, nulls left out. */
+export function optionsText(options, prefix = "") {
+  return Object.entries(options).flatMap(([name, value]) => {
+    if (value == null || (prefix && value === 0)) return [];
+    if (typeof value === "object") return optionsText(value, `${prefix}${name}.`);
+    return [`${prefix}${name}=${value}`];
+  });
+}
 
 export function duration(seconds) {
   if (seconds == null) return "";

@@ -2,7 +2,7 @@
 
 import * as api from "./api.js";
 import { $, download, el, facts, itemId, keepLoading, plotFigure, showProblem, status } from "./dom.js";
-import { duration, format, timestamp, unitSystem, withUnit } from "./format.js";
+import { duration, format, timestamp, unitLabel, unitSystem, withUnit } from "./format.js";
 
 const POLL_SECONDS = 1;
 const TABLE_ROWS = 100;
@@ -25,11 +25,8 @@ function showFacts(study) {
     pairs.push(["Stability", stability.method === "nonlinear" ? "nonlinear"
       : `linear, ${stability.model || "the family's model"}`]);
   }
-  if (options.curving) {
-    const c = options.curving;
-    pairs.push(["Curve", c.degree_of_curve != null ? `${c.degree_of_curve} deg`
-      : format("length", c.radius)]);
-  }
+  const curve = api.studyCurve(study);
+  if (curve) pairs.push(["Curve", curve[0] === "text" ? curve[1] : format(...curve)]);
   $("#facts").replaceChildren(facts(pairs));
 }
 
@@ -50,7 +47,7 @@ function showProgress(study) {
 function showResults(study) {
   const outputs = api.studyOutputs(study);
   $("#results thead").replaceChildren(el("tr", {}, el("th", {}, "#"),
-    study.axes.map((a) => el("th", {}, `${a.field} [${a.unit}]`)),
+    study.axes.map((a) => el("th", {}, `${a.field} [${unitLabel(a.unit)}]`)),
     outputs.map(([, label]) => el("th", {}, label)), el("th", {}, "error")));
   $("#results tbody").replaceChildren(...study.results.map((row) => el("tr", {},
     el("td", {}, row.index),
