@@ -1,6 +1,6 @@
 """The curve a vehicle negotiates: radius, superelevation, speed and cant deficiency.
 
-Degree of curve (BRIEF.md, US chord definition): D = 2·asin(50 ft / R). Cant deficiency
+Degree of curve (docs/conventions.md, US chord definition): D = 2·asin(50 ft / R). Cant deficiency
 (App. F.1.1) is the angle between the resultant of the 'centrifugal force' mV²/R and the
 weight mg and the normal to the rail plane: φ_d = atan(V²/(gR)) - θ, θ the superelevation
 angle; φ_d = 0 is balanced running. The unbalanced lateral force on a body of mass m in

@@ -1,4 +1,4 @@
-"""Built-in vehicle presets, named as in ``shared/BRIEF.md``.
+"""Built-in vehicle presets, named as in docs/conventions.md ("Presets").
 
 ``solver.presets.load(name)`` returns a validated spec; ``names()`` lists them.
 Each preset keeps its source's original values (with units) and is converted exactly.

@@ -1,7 +1,7 @@
 """Spec of a two-truck rail vehicle with the generic truck of the MIT report.
 
 Source: Wormley, Hedrick, Nagurka (1984), Section 2.2.4 (generic truck, Fig. 2.10, Table 2.2)
-and Table 2.3 (baseline parameters). Field names follow ``shared/BRIEF.md``; the report's
+and Table 2.3 (baseline parameters). Field names follow docs/conventions.md; the report's
 symbols are given in each description. All values are SI; strings with units are accepted.
 Stiffnesses are per element as Table 2.3 states: primary per axlebox (4 per truck),
 secondary lateral per side (2 per truck), secondary yaw per truck.

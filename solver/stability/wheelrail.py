@@ -4,7 +4,7 @@ Every spec family with the wheel/rail inputs of ``solver.spec.wheel_rail.WheelRa
 (the MIT vehicle, the three-piece freight car, the locomotive) uses these blocks.
 Per wheelset, over (y, ψ): lateral creep, spin and longitudinal creep forces from Kalker's
 linear law, the gravitational stiffness and yaw moment, and the gyroscopic coupling.
-Conventions (BRIEF.md): y positive towards the left rail, ψ counter-clockwise from above.
+Conventions (docs/conventions.md): y positive towards the left rail, ψ counter-clockwise from above.
 Contact geometry: r_L,R = r0 ± λy (C-1), (δL-δR)/2 = Δy/a (C-3), wheelset roll φ = σy/a (C-5).
 
 Creepages of one wheel (C-6, C-7), in the contact plane:
