@@ -53,7 +53,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(AccessLog, metrics=app.state.metrics)
     # FastAPI's documented way to customise the schema is to replace the method on the
     # instance; mypy rejects assigning to a method, and there is no typed hook for it
-    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]  # FastAPI's documented way to replace the OpenAPI builder
     return app
 
 

@@ -22,7 +22,7 @@ def _eigvals_share(func) -> tuple[float, float, int]:
     original = np.linalg.eigvals
     spent, calls = [0.0], [0]
 
-    def timed(a):  # type: ignore[no-untyped-def]
+    def timed(a):
         start = time.perf_counter()
         try:
             return original(a)

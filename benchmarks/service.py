@@ -63,7 +63,7 @@ def _process(*args: str, log: Path) -> Iterator[subprocess.Popen]:
             proc.wait(30)
 
 
-def _wait(predicate, timeout: float, poll: float = 0.05) -> None:  # type: ignore[no-untyped-def]
+def _wait(predicate, timeout: float, poll: float = 0.05) -> None:
     deadline = time.monotonic() + timeout
     while not predicate():
         if time.monotonic() > deadline:

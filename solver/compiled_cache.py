@@ -99,7 +99,7 @@ class _SolverKernels:
     def from_function(cls, py_func: Any, py_file: str) -> Any:
         if not _in_solver(py_file):
             return None
-        return super().from_function(py_func, py_file)  # type: ignore[misc]
+        return super().from_function(py_func, py_file)  # type: ignore[misc]  # numba's cache base class is untyped to mypy
 
 
 class SolverUserProvidedLocator(_SolverKernels, caching.UserProvidedCacheLocator):

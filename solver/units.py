@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import re
 from functools import lru_cache
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import pint
 from pydantic import BeforeValidator, WithJsonSchema
@@ -154,7 +154,7 @@ def _unit_factor(tokens: list[tuple[str, str]], given: str,
         if abs(exponent) > MAX_UNIT_EXPONENT:
             raise ValueError(f"unit exponents are limited to ±{MAX_UNIT_EXPONENT}")
         # pint's stubs type Unit.__pow__ as returning the base PlainUnit
-        unit = unit ** (int(exponent) if exponent.is_integer() else exponent)  # type: ignore[assignment]
+        unit = unit ** (int(exponent) if exponent.is_integer() else exponent)  # type: ignore[assignment]  # pint's stubs type Unit ** n as PlainUnit
         tokens = tokens[2:]
     return unit, tokens
 
@@ -200,3 +200,20 @@ def Quantity(si_unit: str) -> Any:
             }
         ),
     ]
+
+
+# SI field types by unit. To mypy each is the float it validates to: a call such as
+# ``Quantity("m/s")`` in an annotation is no type to mypy (solver/spec/quantities.py does the
+# same for the bounded spec types).
+if TYPE_CHECKING:
+    Meters = float
+    Radians = float
+    MetersPerSecond = float
+    Seconds = float
+    Hertz = float
+    Newtons = float
+    NewtonMeters = float
+else:
+    Meters, Radians = Quantity("m"), Quantity("rad")
+    MetersPerSecond, Seconds, Hertz = Quantity("m/s"), Quantity("s"), Quantity("Hz")
+    Newtons, NewtonMeters = Quantity("N"), Quantity("N*m")

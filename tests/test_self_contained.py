@@ -41,3 +41,14 @@ def test_the_conventions_are_documented_in_the_repository():
                  "counter-clockwise seen from above", "half of Kalker", "per element",
                  "sin φ = h / 2b0"):
         assert rule in text, rule
+
+
+def test_every_type_ignore_names_its_code_and_its_reason():
+    """``# type: ignore[code]  # why`` (pyproject's numba override covers the pure kernel
+    modules, so their untyped kernels need none)."""
+    pragma = re.compile(r"type: " + r"ignore")
+    reasoned = re.compile(r"type: " + r"ignore\[[a-z-]+(, ?[a-z-]+)*\]  # \S")
+    bare = [f"{path.relative_to(ROOT)}:{n}" for path in tracked_files() if path.suffix == ".py"
+            for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1)
+            if pragma.search(line) and not reasoned.search(line)]
+    assert bare == []

@@ -167,7 +167,7 @@ class ResultRow(BaseModel):
 
     # Left without a return annotation (hence the ignore): pydantic keeps the model's schema.
     @model_serializer(mode="wrap")
-    def _only_given_outputs(self, handler: SerializerFunctionWrapHandler):  # type: ignore[no-untyped-def]
+    def _only_given_outputs(self, handler: SerializerFunctionWrapHandler):  # type: ignore[no-untyped-def]  # unannotated so pydantic keeps the row's schema
         """Only the outputs the row was given (its study kind's, app.studies.service), not
         null fields of the other kinds."""
         data = handler(self)

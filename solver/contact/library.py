@@ -281,9 +281,9 @@ def parse_profile(text: str, file_format: str, kind: str, *, name: str) -> Profi
     if file_format == "simpack":
         loaded = parse_simpack(text, name=name)
     elif file_format == "csv":
-        loaded = parse_csv(text, kind=kind, name=name)  # type: ignore[arg-type]
+        loaded = parse_csv(text, kind=kind, name=name)  # type: ignore[arg-type]  # kind is 'wheel' or 'rail', checked by the callers
     elif file_format == "miniprof":
-        loaded = parse_miniprof(text, kind=kind, name=name)  # type: ignore[arg-type]
+        loaded = parse_miniprof(text, kind=kind, name=name)  # type: ignore[arg-type]  # kind is 'wheel' or 'rail', checked by the callers
     else:
         raise ValueError(f"unknown profile format {file_format!r}; use {list(PROFILE_FORMATS)}")
     if loaded.kind != kind:

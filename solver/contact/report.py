@@ -249,7 +249,7 @@ def contact_report(pair: str | PairNames, *, amplitudes: tuple[float, ...] = DEF
     ``pair_table``."""
     names = pair if isinstance(pair, PairNames) else PairNames.parse(pair)
     # ``options`` carries y_max and n as well as the layout options, by keyword
-    table = pair_table(names, **options)  # type: ignore[arg-type]
+    table = pair_table(names, **options)  # type: ignore[arg-type]  # options are pair_table's keywords (see above)
     return table_report(table, names.all(), amplitudes=amplitudes,
                         include_functions=include_functions)
 

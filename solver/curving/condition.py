@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, WithJsonSchema, model_validator
 
 from solver.stability.options import MAX_SPEED
-from solver.units import Quantity, to_si
+from solver.units import Meters, MetersPerSecond, NewtonMeters, Newtons, Radians, to_si
 
 MAX_CURVE_RADIUS = 1e6
 """Largest curve radius accepted, m (above, the track is straight for any vehicle; tangent
@@ -43,16 +43,9 @@ def cant_angle(value: Any) -> float:
     return math.asin(height / TRACK_CONTACT_DISTANCE)
 
 
-if TYPE_CHECKING:  # to mypy the field types are the floats they validate to
-    Length = float
-    Angle = float
-    Speed = float
-    Torque = float
-    Force = float
+if TYPE_CHECKING:  # to mypy a cant is the float it validates to
     CantAngle = float
 else:
-    Length, Angle, Speed = Quantity("m"), Quantity("rad"), Quantity("m/s")
-    Torque, Force = Quantity("N*m"), Quantity("N")
     CantAngle = Annotated[float, BeforeValidator(cant_angle), WithJsonSchema({
         "anyOf": [{"type": "number"}, {"type": "string"}],
         "description": "SI value in rad, or an angle (\"3 deg\") or a cant height (\"3 in\", "
@@ -78,13 +71,13 @@ class Misalignment(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    lead_lateral: Length = Field(
+    lead_lateral: Meters = Field(
         default=0.0, ge=-0.05, le=0.05, description="Lead wheelset lateral offset y1m, m")
-    lead_yaw: Angle = Field(
+    lead_yaw: Radians = Field(
         default=0.0, ge=-0.05, le=0.05, description="Lead wheelset yaw offset ψ1m, rad")
-    trailing_lateral: Length = Field(
+    trailing_lateral: Meters = Field(
         default=0.0, ge=-0.05, le=0.05, description="Trailing wheelset lateral offset y2m, m")
-    trailing_yaw: Angle = Field(
+    trailing_yaw: Radians = Field(
         default=0.0, ge=-0.05, le=0.05, description="Trailing wheelset yaw offset ψ2m, rad")
 
     def as_tuple(self) -> tuple[float, float, float, float]:
@@ -101,7 +94,7 @@ class CurveCondition(BaseModel):
     degree_of_curve: float | None = Field(
         default=None, ge=0, lt=180,
         description="Degree of curve D = 2·asin(50 ft / R), deg; 0: tangent track")
-    radius: Length | None = Field(
+    radius: Meters | None = Field(
         default=None, gt=0, le=MAX_CURVE_RADIUS,
         description="Curve radius instead of a degree of curve, m (at most 1e6); null without "
                     "a degree of curve: tangent track")
@@ -110,7 +103,7 @@ class CurveCondition(BaseModel):
         description="Track cant θ, rad: an angle (\"3 deg\") or a height (\"3 in\"), "
                     "sin θ = h / 2b0 over the track's contact-point distance 2b0 = 1.524 m "
                     "(60 in)")
-    speed: Speed | None = Field(
+    speed: MetersPerSecond | None = Field(
         default=None, ge=0, le=MAX_SPEED,
         description="Running speed, m/s (at most 300); needed on tangent track")
     cant_deficiency: CantAngle | None = Field(
@@ -118,14 +111,14 @@ class CurveCondition(BaseModel):
         description="Cant deficiency φd instead of a speed, rad: an angle (\"2 deg\") or a "
                     "height (\"3 in\"), sin φd = h / 2b0 over the track's contact-point "
                     "distance 2b0 = 1.524 m (60 in)")
-    drive_torque: Torque = Field(
+    drive_torque: NewtonMeters = Field(
         default=0.0, gt=-1e6, lt=1e6,
         description="Traction (+) or braking (-) torque on every wheelset, N·m")
-    buff_force: Force = Field(
+    buff_force: Newtons = Field(
         default=0.0, gt=-1e7, lt=1e7,
         description="Compressive (+) coupler force at each carbody end, N (pushes the ends "
                     "outwards by F·L_c/R)")
-    coupler_distance: Length | None = Field(
+    coupler_distance: Meters | None = Field(
         default=None, gt=0, lt=50,
         description="Coupler pivot distance L_c from the carbody centre, m; null: 1.25 × the "
                     "truck-centre half distance")

@@ -169,7 +169,7 @@ def wheelset_contact(arrays: ContactArrays, excursions: Array, lateral: float, y
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _interp_row(y, x):  # type: ignore[no-untyped-def]
+def _interp_row(y, x):  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
     """Index and weight of linear interpolation at x on the increasing grid y (clipped)."""
     x = min(max(x, y[0]), y[-1])
     i = min(max(np.searchsorted(y, x) - 1, 0), y.size - 2)
@@ -178,7 +178,7 @@ def _interp_row(y, x):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _surface(radius, axial, angle, side_sign, azimuth, rot, point, normal):  # type: ignore[no-untyped-def]
+def _surface(radius, axial, angle, side_sign, azimuth, rot, point, normal):  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
     """Track-frame point and inward normal at ``azimuth`` on a wheel circle."""
     sa, ca = np.sin(azimuth), np.cos(azimuth)
     pw = (radius * sa, axial, -radius * ca)
@@ -191,7 +191,7 @@ def _surface(radius, axial, angle, side_sign, azimuth, rot, point, normal):  # t
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _azimuth_condition(radius, axial, angle, side_sign, azimuth, rot, lateral, curvature,  # type: ignore[no-untyped-def]
+def _azimuth_condition(radius, axial, angle, side_sign, azimuth, rot, lateral, curvature,  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
                        point, normal):
     _surface(radius, axial, angle, side_sign, azimuth, rot, point, normal)
     return (normal[0] * (1.0 + curvature * (lateral + point[1]))
@@ -200,7 +200,7 @@ def _azimuth_condition(radius, axial, angle, side_sign, azimuth, rot, lateral, c
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _cross(a, b, out):  # type: ignore[no-untyped-def]
+def _cross(a, b, out):  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
     out[0] = a[1] * b[2] - a[2] * b[1]
     out[1] = a[2] * b[0] - a[0] * b[2]
     out[2] = a[0] * b[1] - a[1] * b[0]
@@ -208,7 +208,7 @@ def _cross(a, b, out):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _patches(y, lateral_position, rolling_radius, contact_angle, roll_table, excursions,  # type: ignore[no-untyped-def]
+def _patches(y, lateral_position, rolling_radius, contact_angle, roll_table, excursions,  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
              lateral, yaw, spin, curvature, r0, loads, f11, f12, f22, f33, nominal_load,
              friction, out, axle):
     mean_i, mean_w = _interp_row(y, 0.5 * (excursions[0] + excursions[1]))

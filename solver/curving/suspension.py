@@ -59,7 +59,7 @@ def longitudinal_law(primary: PrimarySuspension) -> SpringLaw:
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def spring_force(deflection, rates, breakpoints, width):  # type: ignore[no-untyped-def]
+def spring_force(deflection, rates, breakpoints, width):  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
     """Force of a :class:`SpringLaw` at ``deflection`` (m), N."""
     force = rates[0] * deflection
     for k in range(breakpoints.size):
@@ -71,7 +71,7 @@ def spring_force(deflection, rates, breakpoints, width):  # type: ignore[no-unty
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def spring_slope(deflection, rates, breakpoints, width):  # type: ignore[no-untyped-def]
+def spring_slope(deflection, rates, breakpoints, width):  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
     """d(:func:`spring_force`)/d(deflection), N/m."""
     slope = rates[0]
     for k in range(breakpoints.size):

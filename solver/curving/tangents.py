@@ -48,7 +48,7 @@ _XI, _F, _FORCE = CREEPAGE.start, CREEP.start, FORCE.start
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _interp_slope(y, x, i):  # type: ignore[no-untyped-def]
+def _interp_slope(y, x, i):
     """d(weight)/dx of :func:`_interp_row` on segment i: 1/Δy inside the table, 0 beyond."""
     if x <= y[0] or x >= y[-1]:
         return 0.0
@@ -57,7 +57,7 @@ def _interp_slope(y, x, i):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _rotate(rot, d_rot, v, d_v, out):  # type: ignore[no-untyped-def]
+def _rotate(rot, d_rot, v, d_v, out):
     """out = d(R v) = dR·v + R·dv, (3, n)."""
     for r in range(3):
         for k in range(out.shape[1]):
@@ -67,7 +67,7 @@ def _rotate(rot, d_rot, v, d_v, out):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _cross_tangent(a, d_a, b, d_b, out):  # type: ignore[no-untyped-def]
+def _cross_tangent(a, d_a, b, d_b, out):
     """out = d(a × b) = da × b + a × db, (3, n)."""
     for k in range(out.shape[1]):
         out[0, k] = d_a[1, k] * b[2] - d_a[2, k] * b[1] + a[1] * d_b[2, k] - a[2] * d_b[1, k]
@@ -77,7 +77,7 @@ def _cross_tangent(a, d_a, b, d_b, out):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _dot_tangent(a, d_a, b, d_b, out):  # type: ignore[no-untyped-def]
+def _dot_tangent(a, d_a, b, d_b, out):
     """out = d(a · b) = da·b + a·db, (n,)."""
     for k in range(out.size):
         out[k] = (d_a[0, k] * b[0] + d_a[1, k] * b[1] + d_a[2, k] * b[2]
@@ -86,7 +86,7 @@ def _dot_tangent(a, d_a, b, d_b, out):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _rotation_tangent(yaw, roll, d_yaw, d_roll, rot, d_rot):  # type: ignore[no-untyped-def]
+def _rotation_tangent(yaw, roll, d_yaw, d_roll, rot, d_rot):
     """R(ψ, φ) of the kernel (yaw about z, then roll about the axle) and dR, (3, 3, n)."""
     cy, sy, cr, sr = np.cos(yaw), np.sin(yaw), np.cos(roll), np.sin(roll)
     rot[0, 0], rot[0, 1], rot[0, 2] = cy, -sy * cr, sy * sr
@@ -102,7 +102,7 @@ def _rotation_tangent(yaw, roll, d_yaw, d_roll, rot, d_rot):  # type: ignore[no-
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _coefficient(table, i, w, side, region, d_w, d_out):  # type: ignore[no-untyped-def]
+def _coefficient(table, i, w, side, region, d_w, d_out):
     """A tabulated patch value at weight w of segment i, and its derivative into d_out."""
     low, high = table[i, side, region], table[i + 1, side, region]
     for k in range(d_out.size):
@@ -112,7 +112,7 @@ def _coefficient(table, i, w, side, region, d_w, d_out):  # type: ignore[no-unty
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _creep_tangent(xi, d_xi, raw_load, d_load, coefficients, d_coefficients,  # type: ignore[no-untyped-def]
+def _creep_tangent(xi, d_xi, raw_load, d_load, coefficients, d_coefficients,
                    nominal_load, friction, d_creep):
     """d(F_x, F_y, M_z) of the heuristic law at one patch (module docstring), (3, n).
 
@@ -163,7 +163,7 @@ def _creep_tangent(xi, d_xi, raw_load, d_load, coefficients, d_coefficients,  # 
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _azimuth_tangent(point, normal, point_a, normal_a, d_point, d_normal, lateral, d_lateral,  # type: ignore[no-untyped-def]
+def _azimuth_tangent(point, normal, point_a, normal_a, d_point, d_normal, lateral, d_lateral,
                      curvature):
     """Adds dα·(∂P/∂α, ∂n/∂α) to d_point, d_normal, dα = -g_p/g_α (module docstring)."""
     base = 1.0 + curvature * (lateral + point[1])
@@ -180,7 +180,7 @@ def _azimuth_tangent(point, normal, point_a, normal_a, d_point, d_normal, latera
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def patch_tangents(y, lateral_position, rolling_radius, contact_angle, roll_table, f11, f12,  # type: ignore[no-untyped-def]
+def patch_tangents(y, lateral_position, rolling_radius, contact_angle, roll_table, f11, f12,
                    f22, f33, nominal_load, friction, r0, excursions, lateral, yaw, spin,
                    curvature, patches, axle, d_excursions, d_lateral, d_yaw, d_spin, d_loads,
                    d_force, d_moment, d_axle):

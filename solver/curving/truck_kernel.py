@@ -32,7 +32,7 @@ laws (``solver.curving.suspension.SpringLaw``), k_sψ, T_b and the breakaway rou
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _primary(q, b, dp, lat_rates, lat_bps, lat_w, lon_rates, lon_bps, lon_w, forces, slopes):  # type: ignore[no-untyped-def]
+def _primary(q, b, dp, lat_rates, lat_bps, lat_w, lon_rates, lon_bps, lon_w, forces, slopes):
     """Generalized forces of the primary springs, two axleboxes per wheelset (H.1.2), and
     their slopes d/dq, over the first 6 coordinates."""
     forces[:] = 0.0
@@ -61,7 +61,7 @@ def _primary(q, b, dp, lat_rates, lat_bps, lat_w, lon_rates, lon_bps, lon_w, for
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _suspension(truck, z, curvature, residual, suspension, slopes):  # type: ignore[no-untyped-def]
+def _suspension(truck, z, curvature, residual, suspension, slopes):
     """Adds the suspension's generalized forces and the external forces to the unscaled
     residual; ``suspension`` receives the generalized forces on COORDINATES[:7] and the
     secondary torque, ``slopes`` the primary springs' d/dq. Returns the breakaway's
@@ -88,7 +88,7 @@ def _suspension(truck, z, curvature, residual, suspension, slopes):  # type: ign
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def truck_residual(kernel, truck, x, curvature, residual, suspension):  # type: ignore[no-untyped-def]
+def truck_residual(kernel, truck, x, curvature, residual, suspension):
     """Scaled residuals at scaled unknowns x into ``residual``; ``suspension`` receives the
     generalized suspension forces on COORDINATES[:7] and the secondary torque (8,)."""
     scales, row_scales = truck[0], truck[1]
@@ -98,7 +98,8 @@ def truck_residual(kernel, truck, x, curvature, residual, suspension):  # type: 
     out, patches, axle = np.empty(per), np.empty((2, 2, FIELDS)), np.empty(3)
     for w in range(2):
         start = w * per
-        _outputs(*kernel, z[start], z[start + 1], z[start + 2:start + per].copy(), curvature,  # type: ignore[call-arg]
+        # numba's Dispatcher.__call__ is seen by mypy without its *args
+        _outputs(*kernel, z[start], z[start + 1], z[start + 2:start + per].copy(), curvature,  # type: ignore[call-arg]  # numba's Dispatcher is typed without *args
                  out, patches, axle)
         residual[start:start + per] = out
     _suspension(truck, z, curvature, residual, suspension, np.empty((8, 8)))
@@ -107,7 +108,7 @@ def truck_residual(kernel, truck, x, curvature, residual, suspension):  # type: 
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def truck_jacobian(kernel, truck, x, curvature, residual, jac, suspension):  # type: ignore[no-untyped-def]
+def truck_jacobian(kernel, truck, x, curvature, residual, jac, suspension):
     """:func:`truck_residual` and the exact Jacobian d(residual)/dx into ``jac``."""
     scales, row_scales, jacobian_scales, suspended = truck[0], truck[1], truck[2], truck[3]
     stiffness, yaw_stiffness, breakaway_torque, breakaway_width = (truck[7], truck[16],
@@ -120,7 +121,7 @@ def truck_jacobian(kernel, truck, x, curvature, residual, jac, suspension):  # t
     for w in range(2):
         start = w * per
         # numba's Dispatcher.__call__ is seen by mypy without its *args
-        _jacobian(*kernel, z[start], z[start + 1], z[start + 2:start + per].copy(),  # type: ignore[call-arg]
+        _jacobian(*kernel, z[start], z[start + 1], z[start + 2:start + per].copy(),  # type: ignore[call-arg]  # numba's Dispatcher is typed without *args
                   curvature, out, block)
         residual[start:start + per] = out
         jac[start:start + per, start:start + per] = block
@@ -137,7 +138,7 @@ def truck_jacobian(kernel, truck, x, curvature, residual, jac, suspension):  # t
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _decreases(residual, norm, fraction):  # type: ignore[no-untyped-def]
+def _decreases(residual, norm, fraction):
     """Armijo condition of the line search on the squared residual norm."""
     trial = residual @ residual
     return np.isfinite(trial) and trial < (1.0 - 1e-4 * fraction) * norm
@@ -145,7 +146,7 @@ def _decreases(residual, norm, fraction):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def newton(kernel, truck, x, curvature, laterals, lateral_step, tolerance, max_iterations):  # type: ignore[no-untyped-def]
+def newton(kernel, truck, x, curvature, laterals, lateral_step, tolerance, max_iterations):
     """Newton's method from x: each step's lateral displacements capped at
     ``lateral_step`` (scaled), halved until the squared residual decreases (Armijo), given
     up below 1/1000 of a step. Returns the last iterate and its largest |residual|."""

@@ -134,7 +134,7 @@ def outputs(model: WheelsetContactModel, lateral: float, yaw: float, unknowns: n
     docstring (vertical ×2, spin, contact mode ×2, rails ×2 if flexible)."""
     out = np.empty(2 + unknowns.size)
     # numba's Dispatcher.__call__ is seen by mypy without its *args
-    _outputs(*model.kernel, float(lateral), float(yaw), unknowns, curvature, out,  # type: ignore[call-arg]
+    _outputs(*model.kernel, float(lateral), float(yaw), unknowns, curvature, out,  # type: ignore[call-arg]  # numba's Dispatcher is typed without *args
              np.empty((2, 2, FIELDS)), np.empty(3))
     return out
 
@@ -147,7 +147,7 @@ def jacobian(model: WheelsetContactModel, lateral: float, yaw: float, unknowns: 
     n = 2 + unknowns.size
     out, jac = np.empty(n), np.empty((n, n))
     # numba's Dispatcher.__call__ is seen by mypy without its *args
-    _jacobian(*model.kernel, float(lateral), float(yaw), unknowns, curvature, out, jac)  # type: ignore[call-arg]
+    _jacobian(*model.kernel, float(lateral), float(yaw), unknowns, curvature, out, jac)  # type: ignore[call-arg]  # numba's Dispatcher is typed without *args
     return out, jac
 
 
@@ -156,7 +156,7 @@ _FORCE, _MOMENT = FORCE.start, MOMENT.start
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,  # type: ignore[no-untyped-def]
+def _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
              nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
              scale, lateral, yaw, unknowns, curvature, out, patches, axle):
     flexible = unknowns.size > 5
@@ -191,7 +191,7 @@ def _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12,
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _kernel_inputs(lateral, unknowns):  # type: ignore[no-untyped-def]
+def _kernel_inputs(lateral, unknowns):  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
     """Wheel/rail excursion of each wheel and the (2, 2) patch loads N·(1-λ), N·λ."""
     flexible = unknowns.size > 5
     excursions, loads = np.empty(2), np.empty((2, 2))
@@ -204,7 +204,7 @@ def _kernel_inputs(lateral, unknowns):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _input_tangents(unknowns, n):  # type: ignore[no-untyped-def]
+def _input_tangents(unknowns, n):  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
     """Derivatives of the kernel inputs over v = (y, ψ, N_L, N_R, λ_L, λ_R, β[, u_L, u_R]):
     excursions (2, n), lateral, yaw, spin (n,), patch loads (2, 2, n)."""
     d_excursions, d_loads = np.zeros((2, n)), np.zeros((2, 2, n))
@@ -222,7 +222,7 @@ def _input_tangents(unknowns, n):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _jacobian(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,  # type: ignore[no-untyped-def]
+def _jacobian(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
               nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
               scale, lateral, yaw, unknowns, curvature, out, jac):
     """:func:`_outputs` and d(out)/dv, v = (y, ψ, unknowns), the rows differentiated as

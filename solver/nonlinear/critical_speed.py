@@ -141,7 +141,7 @@ def critical_speed(
     stretches and the tracking below them already start at its lowest cycles."""
     # ramp_options are ramp_critical_speed's keyword arguments, passed through unchecked
     if method == "ramp":
-        return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]
+        return ramp_critical_speed(spec, **ramp_options)  # type: ignore[arg-type]  # ramp_options are ramp_critical_speed's keywords
     if method != "continuation":
         raise ValueError("method must be 'continuation' or 'ramp'")
     try:
@@ -150,7 +150,7 @@ def critical_speed(
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=None,
                                       method="continuation")
     seeds: list[Attractor] = []
-    ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]
+    ramp = ramp_critical_speed(spec, seeds=seeds, **ramp_options)  # type: ignore[arg-type]  # ramp_options are ramp_critical_speed's keywords
     hopf_fold = NonlinearCriticalSpeed(
         critical_speed=diagram.critical_speed, linear_critical_speed=diagram.hopf_speed,
         branch=ramp.branch, method="continuation", fold_speed=diagram.fold_speed,

@@ -8,7 +8,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from solver.units import Quantity
+from solver.units import MetersPerSecond, Seconds
 
 
 class NonlinearOptions(BaseModel):
@@ -26,20 +26,20 @@ class NonlinearOptions(BaseModel):
             "where the ramp's hunting persists below that fold or those orbits, it is "
             "tracked down by long runs to where it stops (result method 'tracking'); "
             "≈20 s to minutes. ramp: speed ramp-down simulations with the options below"))
-    speed_start: Quantity("m/s") | None = Field(  # type: ignore[valid-type]
+    speed_start: MetersPerSecond | None = Field(
         default=None, gt=0, le=200,
         description="Speed the ramp-down starts from, m/s; null: 1.15 × the linear critical "
                     "speed (the Hopf point)")
-    speed_step: Quantity("m/s") = Field(  # type: ignore[valid-type]
+    speed_step: MetersPerSecond = Field(
         default=2.5, gt=0, le=50, description="Ramp-down step, m/s")
-    tolerance: Quantity("m/s") = Field(  # type: ignore[valid-type]
+    tolerance: MetersPerSecond = Field(
         default=0.25, gt=0, le=10, description="Bisection tolerance on the critical speed, m/s")
-    duration: Quantity("s") = Field(  # type: ignore[valid-type]
+    duration: Seconds = Field(
         default=8.0, gt=0, le=120, description="Simulated time per speed, s")
-    settle: Quantity("s") = Field(  # type: ignore[valid-type]
+    settle: Seconds = Field(
         default=16.0, gt=0, le=240, description="Longest run at the start speed to reach the "
                                                 "limit cycle, s")
-    speed_min: Quantity("m/s") = Field(  # type: ignore[valid-type]
+    speed_min: MetersPerSecond = Field(
         default=5.0, gt=0, le=200, description="Lowest speed the ramp-down visits, m/s")
 
     def arguments(self) -> dict[str, Any]:

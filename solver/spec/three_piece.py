@@ -31,9 +31,7 @@ from solver.spec.quantities import (
 )
 from solver.spec.vehicle import GRAVITY, Wheelset
 from solver.spec.wheel_rail import LinearWheelRail
-from solver.units import Quantity
-
-Frequency = Quantity("Hz")
+from solver.units import Hertz
 
 
 class FrictionDamper(SpecModel):
@@ -41,7 +39,7 @@ class FrictionDamper(SpecModel):
 
     friction_force: Force = Field(ge=0, description="F, friction (slip) force, N")
     amplitude: Length = Field(gt=0, description="A, amplitude of the relative motion, m")
-    frequency: Frequency = Field(  # type: ignore[valid-type]
+    frequency: Hertz = Field(
         gt=0, description="Frequency of the motion (e.g. the hunting frequency), Hz")
 
     @property
@@ -55,7 +53,7 @@ class RotaryFrictionDamper(SpecModel):
 
     friction_torque: Torque = Field(ge=0, description="T, friction (slip) torque, N·m")
     amplitude: Angle = Field(gt=0, description="θ, amplitude of the relative yaw, rad")
-    frequency: Frequency = Field(  # type: ignore[valid-type]
+    frequency: Hertz = Field(
         gt=0, description="Frequency of the motion (e.g. the hunting frequency), Hz")
 
     @property

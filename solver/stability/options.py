@@ -10,7 +10,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from solver.stability.critical_speed import BATCH_GRID, SpeedGrid
 from solver.stability.result import ModelName
-from solver.units import Quantity
+from solver.units import MetersPerSecond
 
 DEFAULT_GRID = SpeedGrid()
 MAX_SPEED = 300.0
@@ -31,9 +31,9 @@ class LinearOptions(BaseModel):
                                   "null = the family's default, resolved at submission")
     truck: Literal["front", "rear"] = Field(
         default="front", description="Which truck the 6-DOF model represents")
-    speed_min: Quantity("m/s") = Field(  # type: ignore[valid-type]
+    speed_min: MetersPerSecond = Field(
         default=DEFAULT_GRID.minimum, gt=0, lt=MAX_SPEED, description="Lowest speed scanned, m/s")
-    speed_max: Quantity("m/s") = Field(  # type: ignore[valid-type]
+    speed_max: MetersPerSecond = Field(
         default=DEFAULT_GRID.maximum, gt=0.5, le=MAX_SPEED,
         description="Highest speed scanned, m/s (default 134.112 = 300 mph; at most 300)")
     n_speeds: int = Field(

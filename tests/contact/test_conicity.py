@@ -172,7 +172,7 @@ def test_bad_tables_are_refused():
                                          0.0005)
     with pytest.raises(ConicityError, match="method must be"):
         equivalent_conicity_from_delta_r([-0.001, 0.0, 0.001], [-1e-4, 0, 1e-4], 5e-4,
-                                         method="describing")  # type: ignore[arg-type]
+                                         method="describing")  # type: ignore[arg-type]  # an invalid method on purpose
 
 
 def test_equilibrium_of_a_dead_band_is_its_middle():

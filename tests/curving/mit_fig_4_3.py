@@ -149,8 +149,8 @@ def linear_creep(m: WheelsetContactModel, state: WheelsetState, index: tuple[int
 def _patch(m: WheelsetContactModel, state: WheelsetState, index: tuple[int, int]) -> Patch:
     p = state.patches
     return Patch(normal_load=float(p.normal_load[index]),
-                 creepage=tuple(float(v) for v in p.creepage[index]),  # type: ignore[arg-type]
-                 creep=tuple(float(v) for v in p.creep[index]),  # type: ignore[arg-type]
+                 creepage=tuple(float(v) for v in p.creepage[index]),  # type: ignore[arg-type]  # a tuple of three floats, built from a length-3 row
+                 creep=tuple(float(v) for v in p.creep[index]),  # type: ignore[arg-type]  # a tuple of three floats, built from a length-3 row
                  linear=linear_creep(m, state, index), friction=m.friction)
 
 

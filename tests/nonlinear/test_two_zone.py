@@ -15,7 +15,7 @@ from solver.nonlinear import parameters as P
 from solver.spec.base import SpecError
 
 
-def idealised_table(wagon) -> ConstraintTable:  # type: ignore[no-untyped-def]
+def idealised_table(wagon) -> ConstraintTable:
     """The paper's own idealised wheel (Section 2) written as a constraint table: a cone of
     conicity λ at δ_T = atan λ up to y_FC, a flange point at δ_F and r_F whose vertical gap
     closes as (y_FC - y) tan δ_F, roll λ y / a."""
@@ -41,7 +41,7 @@ def idealised_table(wagon) -> ConstraintTable:  # type: ignore[no-untyped-def]
                            lateral_position=position, gap=gap, name="idealised")
 
 
-def on_table(wagon, table: ConstraintTable, tmp_path, **overrides):  # type: ignore[no-untyped-def]
+def on_table(wagon, table: ConstraintTable, tmp_path, **overrides):
     path = tmp_path / "table.json"
     table_io.write(table, path)
     return wagon.with_overrides({"wheel_rail.geometry": {"source": "table", "file": str(path)},

@@ -82,7 +82,7 @@ def empty_database_url(request: pytest.FixtureRequest, tmp_path: Path) -> Iterat
 
 
 @pytest.fixture(scope="module")
-def live_server(tmp_path_factory):  # type: ignore[no-untyped-def]
+def live_server(tmp_path_factory):
     """``raildyn serve`` with one worker on a fresh SQLite file, shared by a test module."""
     from tests.service.harness import Server, wait_until
 

@@ -16,7 +16,7 @@ STUDY = {"kind": "stability", "base": PRESET, "combine": "grid", "axes": [
     {"field": "primary.longitudinal_stiffness", "values": ["1.0e5 lbf/ft", "1.35e5 lbf/ft"]}]}
 
 
-def _problem(response, status: int) -> dict:  # type: ignore[no-untyped-def]
+def _problem(response, status: int) -> dict:
     assert response.status_code == status, response.text
     assert response.headers["content-type"].startswith("application/problem+json")
     body = response.json()

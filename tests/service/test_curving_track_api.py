@@ -14,7 +14,7 @@ from tests.service.harness import wait_until
 pytestmark = pytest.mark.timeout(240)
 
 
-def _http(live_server, options: dict) -> dict:  # type: ignore[no-untyped-def]
+def _http(live_server, options: dict) -> dict:
     response = live_server.client.post("/analyses/curving", json={
         "preset": "mit-ssr-new-loaded", "options": options})
     assert response.status_code == 202, response.text

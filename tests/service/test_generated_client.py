@@ -30,7 +30,7 @@ binary images (format: binary), so it maps them to ``File`` downloads."""
 
 
 @pytest.fixture(scope="module")
-def raildyn_client(tmp_path_factory):  # type: ignore[no-untyped-def]
+def raildyn_client(tmp_path_factory):
     """The generated package ``raildyn_client``, imported from a temporary directory."""
     directory = tmp_path_factory.mktemp("client")
     config = directory / "config.yaml"
@@ -48,7 +48,7 @@ def raildyn_client(tmp_path_factory):  # type: ignore[no-untyped-def]
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory):  # type: ignore[no-untyped-def]
+def server(tmp_path_factory):
     directory = tmp_path_factory.mktemp("client-server")
     server = Server(f"sqlite:///{directory / 'raildyn.db'}", directory / "serve.log", workers=1,
                     env={"RAILDYN_API_TOKEN": TOKEN})

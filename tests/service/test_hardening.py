@@ -179,7 +179,7 @@ def test_metrics_report_queue_depth_durations_failures_and_workers(sqlite_url):
         assert line in text, text
 
 
-def _worker(url: str, runners) -> WorkerProcess:  # type: ignore[no-untyped-def]
+def _worker(url: str, runners) -> WorkerProcess:
     tasks = {kind: Task(run) for kind, run in runners.items()}
     return WorkerProcess(Settings(database_url=url, poll_seconds=0.01), tasks)
 
@@ -208,7 +208,7 @@ def test_completion_is_retried_under_the_same_claim_through_database_blips(sqlit
     job_id = _one_job(sqlite_url)
     real, claims = jobs.complete, []
 
-    def flaky(db, claim, result, **kwargs):  # type: ignore[no-untyped-def]
+    def flaky(db, claim, result, **kwargs):
         claims.append(claim)
         if len(claims) <= 3:
             raise OperationalError("UPDATE jobs", {}, Exception("server closed the connection"))
@@ -262,7 +262,7 @@ def test_deterministic_errors_fail_at_once_and_only_infrastructure_is_retried(
     """Hole 5: 'Failed to converge' is the job's answer, not a reason to run it three times."""
     job_id = _one_job(sqlite_url)
 
-    def runner(claim, db):  # type: ignore[no-untyped-def]
+    def runner(claim, db):
         raise error
 
     _worker(sqlite_url, {"probe": runner})._run_next()

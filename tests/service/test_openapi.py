@@ -42,7 +42,7 @@ def test_quantity_fields_name_their_unit():
 
 
 @pytest.fixture(scope="module")
-def api_url(tmp_path_factory):  # type: ignore[no-untyped-def]
+def api_url(tmp_path_factory):
     from tests.service.harness import Server
 
     directory = tmp_path_factory.mktemp("schemathesis")

@@ -92,7 +92,7 @@ class QueueMachine(RuleBasedStateMachine):
         self.model.jobs[job_id] = ModelJob(priority=priority)
 
     @rule(target=claims, worker=st.sampled_from(WORKERS))
-    def claim(self, worker: str):  # type: ignore[no-untyped-def]
+    def claim(self, worker: str):
         expected = self.model.claim(worker, self.clock)
         got = jobs.claim(self.db, worker, lease_seconds=LEASE, max_deaths=MAX_DEATHS,
                          now=self.clock)

@@ -17,7 +17,7 @@ STUDY = {"kind": "stability", "base": {"preset": "mit-conventional-new"}, "axes"
     {"field": "wheel_rail.conicity", "values": [0.05, 0.1, 0.2, 0.25, 0.3]}]}
 
 
-def _run(url: str, tasks, jobs: int) -> None:  # type: ignore[no-untyped-def]
+def _run(url: str, tasks, jobs: int) -> None:
     WorkerProcess(Settings(database_url=url, heartbeat_seconds=60), tasks).run(max_jobs=jobs)
 
 
@@ -44,7 +44,7 @@ def test_chunks_write_rows_that_pages_and_csv_read(database_url):
 
 
 def test_a_chunk_that_fails_for_good_leaves_error_rows(database_url):
-    def broken(claim, db):  # type: ignore[no-untyped-def]
+    def broken(claim, db):
         raise PermanentJobError("invalid_options", "the chunk cannot run")
 
     db = Database(database_url)

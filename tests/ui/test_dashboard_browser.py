@@ -35,20 +35,20 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
 
 
 @pytest.fixture(scope="module")
-def page(chromium, server: Server):  # type: ignore[no-untyped-def]
+def page(chromium, server: Server):
     """A tab whose every request to another host is refused and recorded, as is every
     uncaught script error."""
     page = chromium.new_page()
-    page.outside = []  # type: ignore[attr-defined]
+    page.outside = []  # type: ignore[attr-defined]  # a list this test hangs on its page
     script_errors: list[str] = []
     page.on("pageerror", lambda error: script_errors.append(str(error)))
 
-    def local_only(route) -> None:  # type: ignore[no-untyped-def]
+    def local_only(route) -> None:
         url = route.request.url
         if url.startswith((server.url, "blob:", "data:")):
             route.continue_()
         else:
-            page.outside.append(url)  # type: ignore[attr-defined]
+            page.outside.append(url)  # type: ignore[attr-defined]  # a list this test hangs on its page
             route.abort()
 
     page.route("**/*", local_only)
@@ -57,12 +57,12 @@ def page(chromium, server: Server):  # type: ignore[no-untyped-def]
     page.click("#token-form button")
     page.wait_for_selector("#studies tbody tr")
     yield page
-    assert page.outside == [], "the dashboard reached outside the server"  # type: ignore[attr-defined]
+    assert page.outside == [], "the dashboard reached outside the server"  # type: ignore[attr-defined]  # a list this test hangs on its page
     assert script_errors == []
     page.close()
 
 
-def _loaded(page, selector: str) -> None:  # type: ignore[no-untyped-def]
+def _loaded(page, selector: str) -> None:
     """Wait until the image at ``selector`` is decoded (a plot, not a broken icon)."""
     page.wait_for_function(
         "s => { const i = document.querySelector(s); "
@@ -70,7 +70,7 @@ def _loaded(page, selector: str) -> None:  # type: ignore[no-untyped-def]
         arg=selector, timeout=RUN_TIMEOUT_MS)
 
 
-def test_study_from_the_form_to_its_plot_and_csv(page, figures: Path) -> None:  # type: ignore[no-untyped-def]
+def test_study_from_the_form_to_its_plot_and_csv(page, figures: Path) -> None:
     page.check("input[name=run][value=study]")
     page.select_option("select[name=preset]", "mit-conventional-new")
     page.fill("input[name=axis1_field]", "primary.longitudinal_stiffness")
@@ -94,7 +94,7 @@ def test_study_from_the_form_to_its_plot_and_csv(page, figures: Path) -> None:  
     assert all(10 < v < 134.2 for v in speeds), speeds
 
 
-def test_analysis_from_the_form_shows_its_headline_and_plots(page, figures: Path) -> None:  # type: ignore[no-untyped-def]
+def test_analysis_from_the_form_shows_its_headline_and_plots(page, figures: Path) -> None:
     page.click("a.brand")
     page.check("input[name=run][value=stability]")
     page.select_option("select[name=preset]", "mit-conventional-new")
@@ -116,7 +116,7 @@ def test_analysis_from_the_form_shows_its_headline_and_plots(page, figures: Path
     page.screenshot(path=figures / "dashboard-runs.png", full_page=True)
 
 
-def test_curving_analysis_shows_work_l_over_v_and_angle_of_attack(page, figures: Path) -> None:  # type: ignore[no-untyped-def]
+def test_curving_analysis_shows_work_l_over_v_and_angle_of_attack(page, figures: Path) -> None:
     page.click("a.brand")
     page.check("input[name=run][value=curving]")
     page.select_option("select[name=preset]", "mit-conventional-new")
@@ -137,7 +137,7 @@ def test_curving_analysis_shows_work_l_over_v_and_angle_of_attack(page, figures:
     page.select_option("#units", "si")
 
 
-def test_user_input_is_shown_as_text_never_as_markup(page) -> None:  # type: ignore[no-untyped-def]
+def test_user_input_is_shown_as_text_never_as_markup(page) -> None:
     page.goto(page.url.split("/ui")[0] + "/ui")
     page.wait_for_selector("#studies tbody tr")
     evil = '<img src=x onerror="window.__xss=1">'
@@ -150,7 +150,7 @@ def test_user_input_is_shown_as_text_never_as_markup(page) -> None:  # type: ign
     assert page.evaluate("window.__xss") is None
 
 
-def test_api_docs_load_without_the_internet(page) -> None:  # type: ignore[no-untyped-def]
+def test_api_docs_load_without_the_internet(page) -> None:
     base = page.url.split("/ui")[0]
     page.goto(f"{base}/docs")
     page.locator(".swagger-ui .info .title", has_text="raildyn").wait_for()
