@@ -49,6 +49,8 @@ def curving_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON (SI)")] = False,
 ) -> None:
     """Wheelset positions, contact forces, L/V and contact-patch work on a curve."""
+    from pydantic import ValidationError
+
     from app.cli.inputs import load_spec, parse_assignments
     from solver import curving
     from solver.spec import VehicleSpec
@@ -67,6 +69,10 @@ def curving_command(
             coupler_distance=coupler_distance,
             misalignment=parse_assignments(misalignment or []), coupled=coupled)
         result = curving.analyze(spec, **condition.arguments())
+    except ValidationError as exc:
+        raise typer.BadParameter("; ".join(
+            f"{'.'.join(map(str, e['loc'])) or 'curve'}: "
+            f"{e['msg'].removeprefix('Value error, ')}" for e in exc.errors())) from None
     except ValueError as exc:
         raise typer.BadParameter(str(exc)) from None
     except curving.CurvingConvergenceError as exc:

@@ -83,3 +83,19 @@ def test_table_4_7_radial_misalignment_on_tangent_track(preset, excursion, force
     assert front.wheelsets[0].lateral_excursion / INCH == pytest.approx(excursion, rel=0.03)
     lead_force = max(abs(w.lateral_force) for w in front.wheels[:2]) / POUND_FORCE
     assert lead_force == pytest.approx(force, rel=0.06)
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--degree-of-curve", "0"], "curve: on tangent track give the speed"),
+    (["--degree-of-curve", "3", "--cant-deficiency", "3 kg"],
+     "cant_deficiency: '3 kg' is neither an angle"),
+])
+def test_the_cli_names_the_field_and_the_rule(args, message):
+    from typer.testing import CliRunner
+
+    from app.cli import cli
+
+    run = CliRunner().invoke(cli, ["curving", "mit-conventional-new", *args],
+                             env={"COLUMNS": "400"})
+    assert run.exit_code == 2
+    assert message in " ".join(run.output.split()) and "pydantic" not in run.output
