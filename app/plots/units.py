@@ -53,6 +53,13 @@ def display_unit(si_unit: str, system: UnitSystem) -> str:
     return si if system == "si" else imperial
 
 
+def csv_unit(si_unit: str, system: UnitSystem) -> str:
+    """The unit of a CSV header ``field [unit]``: the display unit in the grammar of
+    ``solver.units.to_si``, a dimensionless one as '-'."""
+    unit = display_unit(si_unit, system)
+    return "-" if unit in DIMENSIONLESS else unit
+
+
 def convert(value: npt.ArrayLike, si_unit: str, system: UnitSystem,
             unit: str | None = None) -> npt.NDArray[np.float64]:
     """SI value(s) in the display unit of ``system`` (or in ``unit``)."""

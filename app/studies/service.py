@@ -16,7 +16,7 @@ from sqlalchemy.orm import Session
 from app.db.engine import Database
 from app.db.tables import Job, Study, StudyPoint, new_id
 from app.errors import InvalidInput, NotFound
-from app.plots.units import UnitSystem, convert, display_unit
+from app.plots.units import UnitSystem, convert, csv_unit
 from app.queue import jobs
 from app.settings import Settings
 from app.studies import axes as study_axes
@@ -324,9 +324,9 @@ class CsvTable:
     def header(self) -> str:
         axis_fields = {a.field for a in self.axes}
         return _csv(["index",
-                     *(f"{a.field} [{display_unit(a.unit, self.units)}]" for a in self.axes),
+                     *(f"{a.field} [{csv_unit(a.unit, self.units)}]" for a in self.axes),
                      *(f"{'result.' if field in axis_fields else ''}{field} "
-                       f"[{display_unit(unit, self.units)}]"
+                       f"[{csv_unit(unit, self.units)}]"
                        for (field, unit), _ in self._outputs()),
                      "error"])
 

@@ -69,7 +69,7 @@ def _read(text: str) -> tuple[list[str], list[list[str]]]:
 
 def _in_si(header: str, cell: str) -> float:
     unit = re.search(r"\[([^\]]+)\]$", header).group(1)
-    return float(cell) if unit == "1" else to_si(f"{cell} {unit}", _si_unit_of(unit))
+    return float(cell) if unit == "-" else to_si(f"{cell} {unit}", _si_unit_of(unit))
 
 
 def _si_unit_of(display: str) -> str:

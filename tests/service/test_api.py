@@ -142,11 +142,11 @@ def test_curving_study_reports_wheel_work(live_server):
                       in ("succeeded", "failed") and b, 120, "the curving study")
     assert done["progress"] == {"done": 2, "failed": 0, "total": 2, "seconds_left": None}
     soft, stiff = done["results"]
-    assert soft["critical_speed"] is None and soft["flanging_wheel_work"] > 0
+    assert "critical_speed" not in soft and soft["flanging_wheel_work"] > 0  # curving only
     assert stiff["flanging_wheel_work"] > soft["flanging_wheel_work"]  # Fig. 4.5 trend
     header = client.get(f"{response.headers['location']}/results.csv").text.splitlines()[0]
     assert header.endswith("flanging_wheel_work [N],total_work [N],lead_angle_of_attack [rad],"
-                           "flanging_wheel_l_over_v [1],power [W],rear_flanging_wheel_work [N],"
+                           "flanging_wheel_l_over_v [-],power [W],rear_flanging_wheel_work [N],"
                            "rear_total_work [N],rear_power [W],error")
 
 
