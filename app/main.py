@@ -21,9 +21,12 @@ from app.settings import Settings
 from app.studies.endpoints import router as studies_router
 
 DESCRIPTION = """\
-Linear hunting stability (and, when its core lands, steady-state curving) of rail vehicles
-as a service. Submit an analysis or a parameter study, get 202 and a Location, poll it.
-Numbers are SI; request fields also accept strings with units ("1.35e5 lbf/ft", "120 mph").
+Hunting stability (linear models of the MIT report and Garg & Dukkipati ch. 7, the freight
+wagon's nonlinear critical speed), steady-state curving (MIT report Ch. 4, App. F-H) and
+wheel/rail contact (equivalent conicity EN 15302) of rail vehicles as a service. Submit an
+analysis or a parameter study, get 202 and a Location, poll it; presets name the report's
+vehicles. Numbers are SI; request fields also accept strings with units ("1.35e5 lbf/ft",
+"120 mph", a cant deficiency "3 in").
 Errors are RFC 9457 problem+json. When the server sets RAILDYN_API_TOKEN every endpoint except
 /health needs `Authorization: Bearer <token>`.
 """
@@ -50,7 +53,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(AccessLog, metrics=app.state.metrics)
     # FastAPI's documented way to customise the schema is to replace the method on the
     # instance; mypy rejects assigning to a method, and there is no typed hook for it
-    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]  # FastAPI's documented way to replace the OpenAPI builder
     return app
 
 

@@ -16,7 +16,7 @@ from sqlalchemy.orm import Session
 from app.db.engine import Database
 from app.db.tables import Job, Study, StudyPoint, new_id
 from app.errors import InvalidInput, NotFound
-from app.plots.units import UnitSystem, convert, display_unit
+from app.plots.units import UnitSystem, convert, csv_unit
 from app.queue import jobs
 from app.settings import Settings
 from app.studies import axes as study_axes
@@ -217,16 +217,22 @@ def _page(session: Session, study_id: str, offset: int,
     return iter(session.scalars(query.execution_options(yield_per=1000)))
 
 
-def result_row(point: StudyPoint) -> ResultRow:
+def result_row(point: StudyPoint, outputs: list[str]) -> ResultRow:
+    """The row of a point with exactly the ``outputs`` of its study's table kind (null where
+    the point has none, e.g. it failed)."""
     return ResultRow.model_validate(
-        {**point.outputs, "index": point.index, "point": point.point, "error": point.error})
+        {**{name: point.outputs.get(name) for name in outputs}, "index": point.index,
+         "point": point.point, "error": point.error})
 
 
 def to_out(session: Session, study: Study, offset: int = 0, limit: int | None = None) -> StudyOut:
     """The API view: status from the chunks, progress and ETA counted in SQL, one page."""
     finished, failed = _counts(session, study.id)
     state = status(_states(session, study.id))
-    page = [] if limit == 0 else [result_row(p) for p in _page(session, study.id, offset, limit)]
+    outputs = [name for name, _ in OUTPUTS[table_kind(
+        study.kind, StudyOptions.model_validate(study.options))]]
+    page = [] if limit == 0 else [result_row(p, outputs)
+                                  for p in _page(session, study.id, offset, limit)]
     return StudyOut.model_validate({
         "id": study.id, "kind": study.kind, "status": state,
         "created_at": datetime.fromtimestamp(study.created_at, UTC), "combine": study.combine,
@@ -318,9 +324,9 @@ class CsvTable:
     def header(self) -> str:
         axis_fields = {a.field for a in self.axes}
         return _csv(["index",
-                     *(f"{a.field} [{display_unit(a.unit, self.units)}]" for a in self.axes),
+                     *(f"{a.field} [{csv_unit(a.unit, self.units)}]" for a in self.axes),
                      *(f"{'result.' if field in axis_fields else ''}{field} "
-                       f"[{display_unit(unit, self.units)}]"
+                       f"[{csv_unit(unit, self.units)}]"
                        for (field, unit), _ in self._outputs()),
                      "error"])
 

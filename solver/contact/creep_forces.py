@@ -158,7 +158,7 @@ def centred_rolling_radius(table: ContactTable) -> float:
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _kinematics_kernel(radius, axial, angle, roll, yaw, omega, out):  # type: ignore[no-untyped-def]
+def _kinematics_kernel(radius, axial, angle, roll, yaw, omega, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
     """Per patch [side, region]: point, normal, t1, t2 (track axes) and ξ, η, φ into
     ``out[side, region, 0:15]`` (module docstring's kinematics)."""
     cy, sy, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(roll), math.sin(roll)

@@ -51,7 +51,7 @@ ASPECT_RANGE = (0.1, 10.0)
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _pressure_shape(x, y, a, b, bound):  # type: ignore[no-untyped-def]
+def _pressure_shape(x, y, a, b, bound):  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
     """1 - x²/a² - y²/b² (parabolic) or its square root (elliptic), 0 outside the patch."""
     s = 1.0 - (x / a) ** 2 - (y / b) ** 2
     if s <= 0.0:
@@ -61,7 +61,7 @@ def _pressure_shape(x, y, a, b, bound):  # type: ignore[no-untyped-def]
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def patch_forces(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips, elements,  # type: ignore[no-untyped-def]
+def patch_forces(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips, elements,  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
                  bound):
     """(F_x N, F_y N, M_z N·m) of one patch by FASTSIM (module docstring): creepages ξ, η (-),
     φ (1/m), N (N), semi-axes a, b (m), μ, flexibilities L1, L2, L3 (m/Pa), grid and bound."""
@@ -102,7 +102,7 @@ def patch_forces(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips,
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def _each_patch(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips, elements,  # type: ignore[no-untyped-def]
+def _each_patch(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips, elements,  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
                 bound, out):
     for k in range(xi.size):
         out[k, 0], out[k, 1], out[k, 2] = patch_forces(
@@ -149,7 +149,6 @@ def fastsim(xi: ArrayLike, eta: ArrayLike, phi: ArrayLike, normal_force: ArrayLi
         raise ValueError("semi-axes of a loaded patch must be positive (m)")
     l1, l2, l3 = flexibilities(sa, sb, shear_modulus, poisson)
     out = np.zeros((flat[0].size, 3))
-    # numba's Dispatcher.__call__ is seen by mypy without its *args
-    _each_patch(*flat[:4], sa, sb, flat[6], l1, l2, l3, int(strips), int(elements),  # type: ignore[call-arg]
+    _each_patch(*flat[:4], sa, sb, flat[6], l1, l2, l3, int(strips), int(elements),  # type: ignore[call-arg]  # mypy sees numba's Dispatcher.__call__ without *args
                 PARABOLIC if bound == "parabolic" else ELLIPTIC, out)
     return out[:, 0].reshape(shape), out[:, 1].reshape(shape), out[:, 2].reshape(shape)
