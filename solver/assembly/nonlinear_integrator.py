@@ -1,0 +1,162 @@
+"""Compiled stiff integrator of an assembled vehicle's nonlinear model (issue 25).
+
+The same method as the wagon's (``solver.nonlinear.integrator``: ROS34PW2, the 4-stage,
+order-3 L-stable Rosenbrock-W method of Rang & Angermann, BIT 45, 2005, with its embedded
+order-2 solution for step-size control and its tableau), without contact events: the flange
+of ``solver.assembly.nonlinear_kernel`` is a stiff spring, not a change of contact mode.
+J is the kernel's Jacobian (suspension exact, contact by central differences), refreshed
+every ``JACOBIAN_REFRESH`` accepted steps; a W-method keeps its order for any J. Samples
+come from the cubic Hermite interpolant of each step, so a run is one compiled call.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from solver.assembly import nonlinear_kernel as kernel
+from solver.nonlinear import dense
+from solver.nonlinear.integrator import (
+    ALPHA,
+    EMBEDDED,
+    FIRST_STEP,
+    GAMMA,
+    GAMMA_OFF,
+    HOLD_FACTOR,
+    JACOBIAN_STEP,
+    MAX_FACTOR,
+    MIN_FACTOR,
+    MIN_STEP,
+    SAFETY,
+    WEIGHTS,
+    _error_norm,
+    _hermite,
+)
+
+JACOBIAN_REFRESH = 10
+"""Accepted steps between refreshes of J (the creep damping moves with saturation)."""
+FINISHED, STEP_TOO_SMALL, NOT_FINITE = 0, -1, -3
+STATUS_MESSAGES = {
+    STEP_TOO_SMALL: "step size fell below 1e-12 s",
+    NOT_FINITE: "the right-hand side is not finite",
+}
+
+
+@njit(cache=True)
+def _iteration_matrix(jac, h):
+    """LU factors of I − hγJ reduced to the velocities: with J = [[0, I], [A, B]] and
+    c = hγ the stage (I − cJ) k = r gives k_q = r_q + c k_v and
+    (I − cB − c²A) k_v = r_v + cA r_q."""
+    n = jac.shape[0] // 2
+    c = h * GAMMA
+    w = np.empty((n, n))
+    for row in range(n):
+        for col in range(n):
+            w[row, col] = -c * jac[n + row, n + col] - c * c * jac[n + row, col]
+        w[row, row] += 1.0
+    order = dense.lu_factor(w)
+    return w, order
+
+
+@njit(cache=True)
+def _solve_stage(lu, order, jac, h, r):
+    """k with (I − hγJ) k = r from the factors of ``_iteration_matrix``."""
+    n = jac.shape[0] // 2
+    c = h * GAMMA
+    reduced = r[n:].copy()
+    for row in range(n):
+        total = 0.0
+        for col in range(n):
+            total += jac[n + row, col] * r[col]
+        reduced[row] += c * total
+    k = np.empty(2 * n)
+    dense.lu_solve(lu, order, reduced, k[n:])
+    k[:n] = r[:n] + c * k[n:]
+    return k
+
+
+@njit(cache=True)
+def _step(law, x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheelsets, g, p):
+    """One ROS34PW2 step from (x, f = f(x)); returns (x_{n+1}, error estimate)."""
+    size = x.size
+    k = np.zeros((4, size))
+    for i in range(4):
+        if i == 0:
+            stage_f = f
+        else:
+            shifted = x.copy()
+            for j in range(i):
+                shifted += ALPHA[i, j] * k[j]
+            stage_f = kernel.derivatives(law, shifted, inverse_mass, stiffness, damping,
+                                         wheelsets, g, p)
+        coupling = np.zeros(size)
+        for j in range(i):
+            coupling += GAMMA_OFF[i, j] * k[j]
+        k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling))
+    x_new = x.copy()
+    error = np.zeros(size)
+    for i in range(4):
+        x_new += WEIGHTS[i] * k[i]
+        error += (WEIGHTS[i] - EMBEDDED[i]) * k[i]
+    return x_new, error
+
+
+@njit(cache=True)
+def integrate(law, x0, inverse_mass, stiffness, damping, wheelsets, g, p, duration,
+              sample_times, rtol, atol, max_step):
+    """Integrate from ``x0`` for ``duration`` s, sampling at ``sample_times`` (increasing,
+    within [0, duration]). Returns (samples [len(sample_times) × 2n], samples written,
+    final state, status FINISHED or a negative failure code, final time, accepted steps,
+    rejected steps)."""
+    x = x0.copy()
+    samples = np.zeros((sample_times.size, x.size))
+    f = kernel.derivatives(law, x, inverse_mass, stiffness, damping, wheelsets, g, p)
+    if not np.all(np.isfinite(f)):
+        return samples, 0, x, NOT_FINITE, 0.0, 0, 0
+    jac = kernel.jacobian(law, x, inverse_mass, stiffness, damping, wheelsets, g, p,
+                          JACOBIAN_STEP)
+    t, h = 0.0, min(FIRST_STEP, max_step)
+    lu, order = _iteration_matrix(jac, h)
+    n_samples, accepted, rejected, since_refresh = 0, 0, 0, 0
+    while n_samples < sample_times.size and sample_times[n_samples] <= 0.0:
+        samples[n_samples] = x
+        n_samples += 1
+    while t < duration:
+        if h < MIN_STEP:
+            return samples, n_samples, x, STEP_TOO_SMALL, t, accepted, rejected
+        step = min(h, duration - t)
+        if step != h:
+            lu, order = _iteration_matrix(jac, step)
+        x_new, error = _step(law, x, f, step, jac, lu, order, inverse_mass, stiffness,
+                             damping, wheelsets, g, p)
+        norm = _error_norm(error, x, x_new, rtol, atol)
+        if not np.isfinite(norm):
+            norm = 1e10
+        factor = min(MAX_FACTOR, max(MIN_FACTOR, SAFETY * norm ** (-1.0 / 3.0)))
+        if norm > 1.0:
+            rejected += 1
+            h = step * factor
+            lu, order = _iteration_matrix(jac, h)
+            continue
+        f_new = kernel.derivatives(law, x_new, inverse_mass, stiffness, damping, wheelsets,
+                                   g, p)
+        while n_samples < sample_times.size and sample_times[n_samples] <= t + step:
+            theta = (sample_times[n_samples] - t) / step
+            samples[n_samples] = _hermite(x, f, x_new, f_new, step, theta)
+            n_samples += 1
+        t += step
+        x, f = x_new, f_new
+        accepted += 1
+        since_refresh += 1
+        refresh = since_refresh >= JACOBIAN_REFRESH
+        if refresh:
+            jac = kernel.jacobian(law, x, inverse_mass, stiffness, damping, wheelsets, g, p,
+                                  JACOBIAN_STEP)
+            since_refresh = 0
+        proposed = min(step * factor, max_step)
+        if refresh or proposed > HOLD_FACTOR * step or proposed < step:
+            h = proposed
+            lu, order = _iteration_matrix(jac, h)
+        else:
+            h = step
+    return samples, n_samples, x, FINISHED, t, accepted, rejected

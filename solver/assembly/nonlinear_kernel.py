@@ -1,0 +1,147 @@
+"""Compiled right-hand side of an assembled vehicle with nonlinear wheel/rail forces (issue 25).
+
+One kernel for every family: the suspension of ``solver.assembly.model.VehicleModel`` enters
+as its assembled matrices (K, C_suspension: the elements are linear), and each wheelset's
+wheel/rail forces are nonlinear in its (y, ψ, ẏ, ψ̇):
+
+    q̇ = v,   M v̇ = -K q - C v + Σ_wheelsets Pᵀ (F_Y, M_Z)(y, ψ, ẏ, ψ̇; V).
+
+Wheel/rail forces of one wheelset (MIT report App. C.2, C.3 with the geometry from a table
+and the creep saturated, App. G). Geometry as functions of y, linearly interpolated on a
+uniform grid: rolling-radius difference Δr = r_L - r_R, tread contact angles δ_L, δ_R,
+wheelset roll φ and its slope dφ/dy. Creepages of wheel s (+1 left, -1 right) (C-6, C-7):
+    ξx = -s(aψ̇/V + Δr/(2 r0)),   ξy = ẏ/V - ψ,   ξsp = ψ̇/V - s(δ_s - δ_s(0))/r0,
+forces on the wheel from the creep law (``solver.creep``: Kalker's linear forces at the
+static wheel load W/2, saturated; App. G's heuristic by default), summed (C-22, C-25):
+    F_cr = Σ F_y,s,   T_cr = -a Σ s F_x,s + Σ M_z,s.
+The spin creepage is taken from the centred contact angle δ_s(0): that part is equal and
+opposite on the two wheels, cancels from App. C's linear sums and would otherwise saturate
+the centred creep coefficients (docs/validation.md, "Nonlinear hunting of the assembled
+families"). Gravitational force and moment of the normal loads W/2 at small contact angles
+(C-23, C-26), gyroscopic coupling of the spinning wheelset (C-24, C-27):
+    F_g = -(W/2)(δ_L - δ_R + 2φ),   T_g = (W/2) a ψ (δ_L + δ_R),
+    F_j = g I_wy (V/r0) φ'(y) ψ̇,    T_j = -g I_wy (V/r0) φ'(y) ẏ    (g: gyroscopic sign),
+and a flange a stiff lateral spring past the flange clearance y_fc:
+    F_f = -k_f (y - y_fc) for y > y_fc,   -k_f (y + y_fc) for y < -y_fc.
+About centred running these forces linearise to ``solver.stability.wheelrail``'s blocks
+exactly (Δr' = 2λ, (δ_L - δ_R)' = 2Δ/a, φ' = σ/a, δ_s(0) = δ0), so the assembled linear
+system is this kernel's Jacobian.
+
+The creep law is an argument of every function (a compiled function of the
+``solver.creep`` interface); numba compiles one specialisation per law.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+# Entries of the parameter vector ``p``.
+(SPEED, HALF_DISTANCE, ROLLING_RADIUS, WHEEL_LOAD, GRAVITY_LOAD, F11, F12, F22, F33,
+ FRICTION, GYROSCOPIC, FLANGE_CLEARANCE, FLANGE_STIFFNESS, GRID_START, GRID_STEP,
+ ANGLE_LEFT_CENTRE, ANGLE_RIGHT_CENTRE, N_PARAMETERS) = range(18)
+"""SPEED V m/s; HALF_DISTANCE a m; ROLLING_RADIUS r0 m; WHEEL_LOAD W/2 of the creep law N;
+GRAVITY_LOAD W/2 of F_g, T_g (0 without them) N; F11..F33 Kalker's coefficients (N, N·m,
+N·m², N) with the f12 sign applied; FRICTION μ; GYROSCOPIC g·I_wy kg·m²; FLANGE_CLEARANCE
+y_fc m; FLANGE_STIFFNESS k_f N/m; GRID_START, GRID_STEP the geometry grid's first node and
+spacing, m; ANGLE_*_CENTRE δ_s(0) rad."""
+
+# Rows of the geometry array ``g`` (one column per grid node).
+DELTA_R, ANGLE_LEFT, ANGLE_RIGHT, ROLL, ROLL_SLOPE, N_GEOMETRY = range(6)
+
+
+@njit(cache=True)
+def _interpolated(g, y, p):
+    """The geometry rows at y: linear between grid nodes, the end segments extended beyond
+    the grid. Returns (Δr, δ_L, δ_R, φ, dφ/dy)."""
+    position = (y - p[GRID_START]) / p[GRID_STEP]
+    last = g.shape[1] - 2
+    k = min(max(int(np.floor(position)), 0), last)
+    t = position - k
+    out = np.empty(N_GEOMETRY)
+    for row in range(N_GEOMETRY):
+        out[row] = (1.0 - t) * g[row, k] + t * g[row, k + 1]
+    return out[DELTA_R], out[ANGLE_LEFT], out[ANGLE_RIGHT], out[ROLL], out[ROLL_SLOPE]
+
+
+@njit(cache=True)
+def wheelset_forces(law, y, psi, ydot, psidot, g, p):
+    """Lateral force F_Y (N) and yaw moment M_Z (N·m) on one wheelset (module docstring)."""
+    speed, a, r0 = p[SPEED], p[HALF_DISTANCE], p[ROLLING_RADIUS]
+    delta_r, angle_left, angle_right, roll, roll_slope = _interpolated(g, y, p)
+    xi_y = ydot / speed - psi
+    force, moment = 0.0, 0.0
+    for side, angle, centre in ((1.0, angle_left, p[ANGLE_LEFT_CENTRE]),
+                                (-1.0, angle_right, p[ANGLE_RIGHT_CENTRE])):
+        xi_x = -side * (a * psidot / speed + delta_r / (2.0 * r0))
+        xi_sp = psidot / speed - side * (angle - centre) / r0
+        fx, fy, mz = law(xi_x, xi_y, xi_sp, p[WHEEL_LOAD], p[F11], p[F12], p[F22], p[F33],
+                         p[FRICTION])
+        force += fy
+        moment += -side * a * fx + mz
+    load = p[GRAVITY_LOAD]
+    force -= load * (angle_left - angle_right + 2.0 * roll)
+    moment += load * a * psi * (angle_left + angle_right)
+    spin = p[GYROSCOPIC] * speed / r0 * roll_slope
+    force += spin * psidot
+    moment -= spin * ydot
+    clearance = p[FLANGE_CLEARANCE]
+    if y > clearance:
+        force -= p[FLANGE_STIFFNESS] * (y - clearance)
+    elif y < -clearance:
+        force -= p[FLANGE_STIFFNESS] * (y + clearance)
+    return force, moment
+
+
+@njit(cache=True)
+def derivatives(law, x, inverse_mass, stiffness, damping, wheelsets, g, p):
+    """ẋ = (v, M⁻¹Q) of the state x = (q, v); ``wheelsets`` holds each wheelset's indices
+    of y and ψ among the n coordinates."""
+    n = stiffness.shape[0]
+    q, v = x[:n], x[n:]
+    force = -(stiffness @ q) - damping @ v
+    for w in range(wheelsets.shape[0]):
+        iy, ipsi = wheelsets[w, 0], wheelsets[w, 1]
+        fy, mz = wheelset_forces(law, q[iy], q[ipsi], v[iy], v[ipsi], g, p)
+        force[iy] += fy
+        force[ipsi] += mz
+    dx = np.empty(2 * n)
+    dx[:n] = v
+    dx[n:] = inverse_mass @ force
+    return dx
+
+
+@njit(cache=True)
+def contact_block(law, x, n, iy, ipsi, g, p, step):
+    """∂(F_Y, M_Z)/∂(y, ψ, ẏ, ψ̇) of one wheelset at x (2 × 4, central differences)."""
+    base = np.array([x[iy], x[ipsi], x[n + iy], x[n + ipsi]])
+    block = np.empty((2, 4))
+    for c in range(4):
+        plus, minus = base.copy(), base.copy()
+        plus[c] += step
+        minus[c] -= step
+        f_plus = wheelset_forces(law, plus[0], plus[1], plus[2], plus[3], g, p)
+        f_minus = wheelset_forces(law, minus[0], minus[1], minus[2], minus[3], g, p)
+        block[0, c] = (f_plus[0] - f_minus[0]) / (2.0 * step)
+        block[1, c] = (f_plus[1] - f_minus[1]) / (2.0 * step)
+    return block
+
+
+@njit(cache=True)
+def jacobian(law, x, inverse_mass, stiffness, damping, wheelsets, g, p, step):
+    """∂ẋ/∂x: the suspension part exactly, each wheelset's contact by ``contact_block``."""
+    n = stiffness.shape[0]
+    jac = np.zeros((2 * n, 2 * n))
+    for k in range(n):
+        jac[k, n + k] = 1.0
+    jac[n:, :n] = -(inverse_mass @ stiffness)
+    jac[n:, n:] = -(inverse_mass @ damping)
+    for w in range(wheelsets.shape[0]):
+        iy, ipsi = wheelsets[w, 0], wheelsets[w, 1]
+        block = contact_block(law, x, n, iy, ipsi, g, p, step)
+        columns = (iy, ipsi, n + iy, n + ipsi)
+        for c in range(4):
+            for row in range(n):
+                jac[n + row, columns[c]] += (inverse_mass[row, iy] * block[0, c]
+                                             + inverse_mass[row, ipsi] * block[1, c])
+    return jac
