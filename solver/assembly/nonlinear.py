@@ -87,10 +87,13 @@ class ContactGeometry:
                flange_clearance: float = FLANGE_CLEARANCE) -> ContactGeometry:
         """App. C's geometry (C-1, C-3, C-5): Δr = 2λy, δ_L,R = δ0 ± Δy/a, φ = σy/a."""
         c, a = coefficients, half_distance
-        y = np.array([-LINEAR_GRID_HALF_WIDTH, 0.0, LINEAR_GRID_HALF_WIDTH])
-        return cls(y, 2 * c.conicity * y, c.contact_angle + c.contact_angle_difference * y / a,
-                   c.contact_angle - c.contact_angle_difference * y / a,
-                   c.roll_coefficient * y / a, flange_clearance, coefficients)
+        y: Array = np.array([-LINEAR_GRID_HALF_WIDTH, 0.0, LINEAR_GRID_HALF_WIDTH])
+        left: Array = c.contact_angle + c.contact_angle_difference * y / a
+        right: Array = c.contact_angle - c.contact_angle_difference * y / a
+        delta_r: Array = 2 * c.conicity * y
+        roll: Array = c.roll_coefficient * y / a
+        return cls(y, delta_r, left, right, roll,
+                   flange_clearance, coefficients)
 
     @classmethod
     def of_table(cls, table: ConstraintTable, half_distance: float,
@@ -103,7 +106,7 @@ class ContactGeometry:
         coefficients = table.centre_coefficients(half_distance)
         h = float(np.median(np.diff(table.y)))
         reach = int(np.floor(min(-table.y[0], table.y[-1]) / h + 1e-9))
-        y = h * np.arange(-reach, reach + 1)
+        y: Array = h * np.arange(-reach, reach + 1, dtype=np.float64)
         radius = table.rolling_radius[:, :, TREAD]
         angle = table.contact_angle[:, :, TREAD]
 
@@ -228,8 +231,9 @@ class NonlinearVehicle:
         linear = suspension.linear_system()
         wheelsets = np.array([[model.dofs.index(f"{c.wheelset}.{axis}") for axis in
                                ("lateral", "yaw")] for c in model.contacts], dtype=np.int64)
+        inverse_mass = np.asarray(np.linalg.inv(linear.mass), dtype=np.float64)
         return cls(linear_spec, model, geometry, contact, assumptions,
-                   np.linalg.inv(linear.mass), linear.stiffness, linear.damping_suspension,
+                   inverse_mass, linear.stiffness, linear.damping_suspension,
                    wheelsets, _parameters(linear_spec, geometry, contact, assumptions))
 
     def linear_system(self) -> LinearSystem:

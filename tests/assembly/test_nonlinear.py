@@ -1,0 +1,105 @@
+"""Physics of the nonlinear hunting model of the assembled families (issue 25): its Jacobian
+about centred running is the assembled linear system; a small-amplitude run decays or grows
+at the least-damped eigenvalue's rate (below and above the linear critical speed); the
+mirrored start gives the mirrored history."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from solver import presets
+from solver.assembly.nonlinear import NonlinearContact, NonlinearVehicle, simulate
+from solver.contact.tables import pair_constraints
+from solver.stability.critical_speed import SpeedGrid, scan
+
+S1002_UIC60 = pair_constraints("s1002", "uic60")
+"""S1002 wheel on UIC60 rail, 1:40, 1435 mm (the library's default layout)."""
+FAMILIES = [
+    pytest.param(("mit-conventional-new", "vehicle", "linear"), id="vehicle15"),
+    pytest.param(("mit-fsr1-new", "truck6", "linear"), id="truck6-fsr1"),
+    pytest.param(("locomotive-4axle", "vehicle", "linear"), id="loco17"),
+    pytest.param(("locomotive-6axle", "vehicle", "linear"), id="loco21"),
+    pytest.param(("freight-three-piece", "vehicle", "linear"), id="freight25"),
+    pytest.param(("mit-conventional-heumann", "vehicle", "table"), id="vehicle15-heumann-table"),
+    pytest.param(("locomotive-6axle", "vehicle", S1002_UIC60), id="loco21-s1002"),
+    pytest.param(("freight-three-piece", "vehicle", S1002_UIC60), id="freight25-s1002"),
+]
+JACOBIAN_STEP = 1e-9
+"""m, rad, m/s, rad/s: the saturation's quadratic term makes the central-difference error
+∝ step (≈1e-7 relative at 1e-9)."""
+JACOBIAN_TOLERANCE = 1e-6
+RATE_TOLERANCE = 0.01
+MIRROR_TOLERANCE = 1e-5
+"""Relative: the two runs take their own steps (rtol 1e-7), so they agree to the
+integration error, not to the last bit."""
+AMPLITUDE = 1e-5
+"""m: largest wheelset excursion of the small-amplitude runs (saturation ≈1e-4 there)."""
+
+
+@pytest.fixture(params=FAMILIES, scope="module")
+def vehicle(request) -> NonlinearVehicle:
+    preset, configuration, geometry = request.param
+    return NonlinearVehicle.of(presets.load(preset), NonlinearContact(geometry=geometry),
+                               configuration=configuration)
+
+
+@pytest.fixture(scope="module")
+def critical_speed(vehicle) -> float:
+    speed = scan(vehicle.linear_system(), SpeedGrid(1.0, 150.0, 61)).critical_speed
+    assert speed is not None and speed > 1.0
+    return speed
+
+
+def test_jacobian_at_centred_running_is_the_assembled_linear_system(vehicle, critical_speed):
+    n = 2 * len(vehicle.model.dofs)
+    centred = np.zeros(n)
+    for speed in (0.8 * critical_speed, 1.2 * critical_speed):
+        columns = [(vehicle.derivatives(centred + JACOBIAN_STEP * e, speed)
+                    - vehicle.derivatives(centred - JACOBIAN_STEP * e, speed))
+                   / (2 * JACOBIAN_STEP) for e in np.eye(n)]
+        linear = vehicle.linear_system().state_matrices(np.array([speed]))[0]
+        error = np.abs(np.column_stack(columns) - linear).max()
+        assert error <= JACOBIAN_TOLERANCE * np.abs(linear).max()
+
+
+@pytest.mark.parametrize("ratio", [0.8, 1.2], ids=["below", "above"])
+def test_small_amplitude_rate_is_the_least_damped_eigenvalue(vehicle, critical_speed, ratio):
+    """Started on the real part of the least-damped eigenvector v (eigenvalue λ), the linear
+    motion is Re(v e^{λt}); its projection z = wᴴx on the left eigenvector is ½ wᴴv e^{λt},
+    so log|z| rises at Re λ."""
+    speed = ratio * critical_speed
+    linear = vehicle.linear_system().state_matrices(np.array([speed]))[0]
+    eigenvalues, vectors = np.linalg.eig(linear)
+    k = max((i for i in range(eigenvalues.size) if eigenvalues[i].imag > 0),
+            key=lambda i: eigenvalues[i].real)
+    rate = eigenvalues[k].real
+    assert (rate > 0) == (ratio > 1)
+    mode = vectors[:, k] * AMPLITUDE / np.abs(vectors[vehicle.wheelsets[:, 0], k]).max()
+    duration = min(max(3 * 2 * np.pi / eigenvalues[k].imag, 1 / abs(rate)), 8.0)
+    run = simulate(vehicle, speed, duration, initial_state=mode.real, rtol=1e-8, atol=1e-14,
+                   max_step=2e-3, sample_rate=400.0)
+    history = np.array([run.states[label] for label in vehicle.state_labels()])
+    projection = np.linalg.inv(vectors)[k] @ history
+    fitted = np.polyfit(run.t, np.log(np.abs(projection)), 1)[0]
+    assert fitted == pytest.approx(rate, rel=RATE_TOLERANCE)
+
+
+def test_mirrored_start_gives_the_mirrored_history(vehicle, critical_speed):
+    """y → -y (every lateral, yaw and roll coordinate negated) of a start that reaches the
+    flange and saturates the creep forces."""
+    speed = 1.2 * critical_speed
+    start = vehicle.centred_displacement(0.6 * vehicle.geometry.flange_clearance)
+    runs = [simulate(vehicle, speed, 1.5, initial_state=sign * start, rtol=1e-7, atol=1e-12)
+            for sign in (1.0, -1.0)]
+    for label in vehicle.state_labels():
+        a, b = runs[0].states[label], runs[1].states[label]
+        assert np.abs(a + b).max() <= MIRROR_TOLERANCE * max(np.abs(a).max(), 1e-12), label
+
+
+def test_a_symmetric_table_mirrors_exactly_in_its_geometry():
+    geometry = NonlinearVehicle.of(presets.load("locomotive-6axle"),
+                                   NonlinearContact(geometry=S1002_UIC60)).geometry
+    assert np.abs(geometry.rolling_radius_difference
+                  + geometry.rolling_radius_difference[::-1]).max() < 1e-6
+    assert np.abs(geometry.angle_left - geometry.angle_right[::-1]).max() < 1e-6
