@@ -48,6 +48,7 @@ stable branch of the bifurcation diagram, or the Hopf point if that branch reach
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Literal, cast
 
 import numpy as np
@@ -440,6 +441,32 @@ def ramp_critical_speed(
                       window=0.5 * duration) if start
              else settle_on_limit_cycle(spec, top, duration, settle)[0])
     followed: HuntingKind | None = kind or first.hunting_kind
+    started = first.hunting_kind == followed if start else _cycle(first).persistent
+
+    def run_from(last: SimulationResult, speed: float) -> SimulationResult:
+        return simulate(spec, speed, duration, initial_state=last.final_state,
+                        initial_mode=last.final_mode, window=0.5 * duration)
+
+    return ramp_down(first, started, followed, linear, run_from, speed_step, tolerance,
+                     speed_min, seeds)
+
+
+def ramp_down(
+    first: SimulationResult,
+    started: bool,
+    followed: HuntingKind | None,
+    linear: float | None,
+    run_from: Callable[[SimulationResult, float], SimulationResult],
+    speed_step: float,
+    tolerance: float,
+    speed_min: float,
+    seeds: list[Attractor] | None = None,
+) -> NonlinearCriticalSpeed:
+    """Steps 2-3 of the ramp (module docstring) from the run ``first`` at the start speed,
+    for any model whose runs are ``SimulationResult``s: ``run_from(last, speed)`` runs at
+    ``speed`` from the end of the last run that held. ``started``: ``first`` holds;
+    ``followed``: the hunting kind that holds below the Hopf point ``linear`` (m/s or None);
+    the end of every persisting cycle is appended to ``seeds`` when given."""
 
     def holds(run: SimulationResult) -> bool:
         # linear is None with an explicit speed_start on a linearly stable wagon: then only
@@ -447,23 +474,23 @@ def ramp_critical_speed(
         above_hopf = linear is not None and run.speed > linear
         return run.hunting_kind == followed or (above_hopf and not run.climbed)
 
-    started = first.hunting_kind == followed if start else _cycle(first).persistent
     branch = [_point(first, started)]
     if not started or followed is None:
         return NonlinearCriticalSpeed(critical_speed=None, linear_critical_speed=linear,
                                       branch=branch)
-    _add_seed(seeds, first, followed)
+    if seeds is not None:
+        _add_seed(seeds, first, followed)
     last = first
 
     def step(speed: float) -> SimulationResult:
-        run = simulate(spec, speed, duration, initial_state=last.final_state,
-                       initial_mode=last.final_mode, window=0.5 * duration)
+        run = run_from(last, speed)
         branch.append(_point(run, holds(run)))
-        _add_seed(seeds, run, followed)
+        if seeds is not None:
+            _add_seed(seeds, run, followed)
         return run
 
-    upper, lower = top, None
-    speed = top - speed_step
+    upper, lower = first.speed, None
+    speed = first.speed - speed_step
     while speed >= speed_min:
         run = step(speed)
         if not holds(run):

@@ -10,6 +10,7 @@ import pytest
 
 from solver import presets
 from solver.assembly.nonlinear import NonlinearContact, NonlinearVehicle, simulate
+from solver.assembly.nonlinear_critical_speed import ramp_critical_speed
 from solver.contact.tables import pair_constraints
 from solver.stability.critical_speed import SpeedGrid, scan
 
@@ -103,3 +104,19 @@ def test_a_symmetric_table_mirrors_exactly_in_its_geometry():
     assert np.abs(geometry.rolling_radius_difference
                   + geometry.rolling_radius_difference[::-1]).max() < 1e-6
     assert np.abs(geometry.angle_left - geometry.angle_right[::-1]).max() < 1e-6
+
+
+@pytest.mark.slow
+def test_ramp_critical_speed_of_a_locomotive_on_s1002():
+    """The ramp-down (``solver.nonlinear.critical_speed.ramp_down``) on the six-axle
+    locomotive: above the Hopf point every run holds, so the nonlinear critical speed is at
+    most the linear one; the branch holds above it and decays just below it."""
+    vehicle = NonlinearVehicle.of(presets.load("locomotive-6axle"),
+                                  NonlinearContact(geometry=S1002_UIC60))
+    result = ramp_critical_speed(vehicle, tolerance=0.5, duration=4.0)
+    assert result.linear_critical_speed is not None and result.critical_speed is not None
+    assert result.critical_speed <= result.linear_critical_speed
+    assert result.hunting_kind == "truck"
+    assert all(b.persistent for b in result.branch if b.speed >= result.critical_speed)
+    assert any(not b.persistent for b in result.branch
+               if result.critical_speed - 0.5 <= b.speed < result.critical_speed)

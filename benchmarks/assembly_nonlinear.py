@@ -1,0 +1,67 @@
+"""Issue 25 speed target: a 10 s nonlinear run of a locomotive assembled from bodies and
+elements (``solver.assembly.nonlinear``, one kernel for every family) ≤ 2× the freight
+wagon's 10 s run (``solver.nonlinear.simulate``, its hand-written kernel), measured in one
+process, interleaved so that load from other processes hits both alike. Two pairs: decaying
+runs below the critical speed, and flange-contact hunting above it (both released from
+their least-damped mode shape at 0.9 y_fc). The six-axle locomotive has 21 coordinates, 42
+states, as many as the wagon."""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+
+from solver import presets
+from solver.assembly.nonlinear import NonlinearContact, NonlinearVehicle, simulate
+from solver.assembly.nonlinear_critical_speed import hunting_disturbance
+from solver.contact.tables import pair_constraints
+from solver.nonlinear import simulate as simulate_wagon
+from solver.nonlinear.critical_speed import hunting_disturbance as wagon_disturbance
+from solver.stability.critical_speed import scan
+
+REPEAT = 5
+DURATION = 10.0
+
+
+def run() -> list[dict]:
+    wagon = presets.load("indian-freight-empty")
+    locomotive = NonlinearVehicle.of(
+        presets.load("locomotive-6axle"),
+        NonlinearContact(geometry=pair_constraints("s1002", "uic60")))
+    critical = scan(locomotive.linear_system()).critical_speed
+    assert critical is not None
+    below, above = 0.8 * critical, 1.15 * critical
+    wagon_start = wagon_disturbance(wagon, 50.0)
+    loco_start = hunting_disturbance(locomotive, above)
+    decay = _interleaved([
+        lambda: simulate_wagon(wagon, 20.0, DURATION),
+        lambda: simulate(locomotive, below, DURATION, initial_state=loco_start)])
+    hunting = _interleaved([
+        lambda: simulate_wagon(wagon, 50.0, DURATION, initial_state=wagon_start),
+        lambda: simulate(locomotive, above, DURATION, initial_state=loco_start)])
+    rows = []
+    for label, (wagon_s, loco_s), speeds in (
+            ("decaying", decay, (20.0, below)), ("hunting", hunting, (50.0, above))):
+        rows += [
+            {"case": f"10 s wagon run, {label} ({speeds[0]:.1f} m/s)", "median_s": wagon_s,
+             "target_s": None},
+            {"case": f"10 s locomotive-6axle run on S1002/UIC60, {label} "
+                     f"({speeds[1]:.1f} m/s)", "median_s": loco_s, "target_s": 2 * wagon_s,
+             "ratio_to_wagon": loco_s / wagon_s},
+        ]
+    return rows
+
+
+def _interleaved(funcs: list[Callable[[], object]], warmup: int = 1) -> list[float]:
+    """Median wall-clock time of each function, s, calling them in turn ``REPEAT`` times."""
+    for func in funcs:
+        for _ in range(warmup):
+            func()
+    samples: list[list[float]] = [[] for _ in funcs]
+    for _ in range(REPEAT):
+        for func, times in zip(funcs, samples):
+            start = time.perf_counter()
+            func()
+            times.append(time.perf_counter() - start)
+    return [statistics.median(times) for times in samples]
