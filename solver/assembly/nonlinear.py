@@ -16,7 +16,6 @@ three-piece trucks (freight25).
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -31,7 +30,6 @@ from solver.assembly.model import VehicleModel
 from solver.contact.geometry import LEFT, RIGHT, TREAD
 from solver.contact.table import CentreCoefficients, ConstraintTable
 from solver.contact.tables import pair_constraints
-from solver.creep import heuristic
 from solver.mechanics.system import LinearSystem
 from solver.nonlinear.limit_cycle import measure_oscillation
 from solver.nonlinear.simulation import SimulationResult
@@ -50,8 +48,8 @@ from solver.stability.wheelrail import (
 Array = NDArray[np.float64]
 AssembledSpec = VehicleSpec | LocomotiveSpec | ThreePieceFreightCarSpec
 Configuration = Literal["vehicle", "truck6"]
-CreepLaw = Callable[..., tuple[float, float, float]]
-"""A compiled creep law of the ``solver.creep`` interface."""
+CreepLaw = Literal["heuristic"]
+"""A creep law of ``solver.assembly.nonlinear_kernel.CREEP_LAWS``."""
 
 FLANGE_STIFFNESS = 14.67e7
 """N/m: lateral stiffness of the flange contact, the rail's lateral stiffness K_R of Kanoje
@@ -126,14 +124,14 @@ class ContactGeometry:
                    resampled(table.roll), float(clearance), coefficients)
 
     def kernel_array(self) -> Array:
-        """The geometry rows of ``solver.assembly.nonlinear_kernel`` (roll slope by central
-        differences at the inner nodes, one-sided at the ends)."""
+        """The geometry rows of ``solver.assembly.nonlinear_kernel``: the values, then their
+        slopes by central differences at the inner nodes (one-sided at the ends)."""
         g = np.empty((kernel.N_GEOMETRY, self.y.size))
-        g[kernel.DELTA_R] = self.rolling_radius_difference
-        g[kernel.ANGLE_LEFT] = self.angle_left
-        g[kernel.ANGLE_RIGHT] = self.angle_right
-        g[kernel.ROLL] = self.roll
-        g[kernel.ROLL_SLOPE] = np.gradient(self.roll, self.y, edge_order=1)
+        for row, values in ((kernel.DELTA_R, self.rolling_radius_difference),
+                            (kernel.ANGLE_LEFT, self.angle_left),
+                            (kernel.ANGLE_RIGHT, self.angle_right), (kernel.ROLL, self.roll)):
+            g[row] = values
+            g[kernel.N_FUNCTIONS + row] = np.gradient(values, self.y, edge_order=1)
         return g
 
 
@@ -145,14 +143,15 @@ class NonlinearContact:
     "table" (the spec's constraint table or profile pair) or a ``ConstraintTable``.
     ``friction_coefficient``: μ (default the spec's, else :data:`FRICTION`);
     ``flange_clearance`` (m; default the table's, else :data:`FLANGE_CLEARANCE`);
-    ``flange_stiffness`` N/m; ``creep_law`` a compiled law of ``solver.creep``.
+    ``flange_stiffness`` N/m; ``creep_law`` the name of a law of the ``solver.creep``
+    interface the kernel dispatches to (``nonlinear_kernel.CREEP_LAWS``).
     """
 
     geometry: Literal["linear", "table"] | ConstraintTable = "linear"
     friction_coefficient: float | None = None
     flange_clearance: float | None = None
     flange_stiffness: float = FLANGE_STIFFNESS
-    creep_law: CreepLaw = heuristic.creep_forces
+    creep_law: CreepLaw = "heuristic"
 
 
 def assembled_model(spec: AssembledSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS,
@@ -248,7 +247,7 @@ class NonlinearVehicle:
     def derivatives(self, x: Array, speed: float) -> Array:
         """ẋ at state x (2n) and speed (m/s)."""
         result: Array = kernel.derivatives(
-            self.contact.creep_law, np.asarray(x, dtype=float), self.inverse_mass,
+            np.asarray(x, dtype=float), self.inverse_mass,
             self.stiffness, self.damping, self.wheelsets, self.geometry.kernel_array(),
             self.kernel_parameters(speed))
         return result
@@ -302,6 +301,7 @@ def _parameters(spec: Any, geometry: ContactGeometry, contact: NonlinearContact,
     centre = geometry.y.size // 2
     p[kernel.ANGLE_LEFT_CENTRE] = geometry.angle_left[centre]
     p[kernel.ANGLE_RIGHT_CENTRE] = geometry.angle_right[centre]
+    p[kernel.CREEP_LAW] = kernel.CREEP_LAWS.index(contact.creep_law)
     return p
 
 
@@ -333,7 +333,7 @@ def simulate(
     grid = np.arange(0.0, duration + 0.5 / sample_rate, 1.0 / sample_rate)
     grid = grid[grid <= duration]
     samples, n_samples, x, status, t_end, *_ = integrator.integrate(
-        vehicle.contact.creep_law, x0, vehicle.inverse_mass, vehicle.stiffness,
+        x0, vehicle.inverse_mass, vehicle.stiffness,
         vehicle.damping, vehicle.wheelsets, vehicle.geometry.kernel_array(),
         vehicle.kernel_parameters(speed), float(duration), grid, rtol, atol, max_step)
     if status < 0:

@@ -76,7 +76,7 @@ def _solve_stage(lu, order, jac, h, r):
 
 
 @njit(cache=True)
-def _step(law, x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheelsets, g, p):
+def _step(x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheelsets, g, p):
     """One ROS34PW2 step from (x, f = f(x)); returns (x_{n+1}, error estimate)."""
     size = x.size
     k = np.zeros((4, size))
@@ -87,7 +87,7 @@ def _step(law, x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheels
             shifted = x.copy()
             for j in range(i):
                 shifted += ALPHA[i, j] * k[j]
-            stage_f = kernel.derivatives(law, shifted, inverse_mass, stiffness, damping,
+            stage_f = kernel.derivatives(shifted, inverse_mass, stiffness, damping,
                                          wheelsets, g, p)
         coupling = np.zeros(size)
         for j in range(i):
@@ -102,7 +102,7 @@ def _step(law, x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheels
 
 
 @njit(cache=True)
-def integrate(law, x0, inverse_mass, stiffness, damping, wheelsets, g, p, duration,
+def integrate(x0, inverse_mass, stiffness, damping, wheelsets, g, p, duration,
               sample_times, rtol, atol, max_step):
     """Integrate from ``x0`` for ``duration`` s, sampling at ``sample_times`` (increasing,
     within [0, duration]). Returns (samples [len(sample_times) × 2n], samples written,
@@ -110,10 +110,10 @@ def integrate(law, x0, inverse_mass, stiffness, damping, wheelsets, g, p, durati
     rejected steps)."""
     x = x0.copy()
     samples = np.zeros((sample_times.size, x.size))
-    f = kernel.derivatives(law, x, inverse_mass, stiffness, damping, wheelsets, g, p)
+    f = kernel.derivatives(x, inverse_mass, stiffness, damping, wheelsets, g, p)
     if not np.all(np.isfinite(f)):
         return samples, 0, x, NOT_FINITE, 0.0, 0, 0
-    jac = kernel.jacobian(law, x, inverse_mass, stiffness, damping, wheelsets, g, p,
+    jac = kernel.jacobian(x, inverse_mass, stiffness, damping, wheelsets, g, p,
                           JACOBIAN_STEP)
     t, h = 0.0, min(FIRST_STEP, max_step)
     lu, order = _iteration_matrix(jac, h)
@@ -127,7 +127,7 @@ def integrate(law, x0, inverse_mass, stiffness, damping, wheelsets, g, p, durati
         step = min(h, duration - t)
         if step != h:
             lu, order = _iteration_matrix(jac, step)
-        x_new, error = _step(law, x, f, step, jac, lu, order, inverse_mass, stiffness,
+        x_new, error = _step(x, f, step, jac, lu, order, inverse_mass, stiffness,
                              damping, wheelsets, g, p)
         norm = _error_norm(error, x, x_new, rtol, atol)
         if not np.isfinite(norm):
@@ -138,7 +138,7 @@ def integrate(law, x0, inverse_mass, stiffness, damping, wheelsets, g, p, durati
             h = step * factor
             lu, order = _iteration_matrix(jac, h)
             continue
-        f_new = kernel.derivatives(law, x_new, inverse_mass, stiffness, damping, wheelsets,
+        f_new = kernel.derivatives(x_new, inverse_mass, stiffness, damping, wheelsets,
                                    g, p)
         while n_samples < sample_times.size and sample_times[n_samples] <= t + step:
             theta = (sample_times[n_samples] - t) / step
@@ -150,7 +150,7 @@ def integrate(law, x0, inverse_mass, stiffness, damping, wheelsets, g, p, durati
         since_refresh += 1
         refresh = since_refresh >= JACOBIAN_REFRESH
         if refresh:
-            jac = kernel.jacobian(law, x, inverse_mass, stiffness, damping, wheelsets, g, p,
+            jac = kernel.jacobian(x, inverse_mass, stiffness, damping, wheelsets, g, p,
                                   JACOBIAN_STEP)
             since_refresh = 0
         proposed = min(step * factor, max_step)

@@ -27,8 +27,15 @@ About centred running these forces linearise to ``solver.stability.wheelrail``'s
 exactly (Δr' = 2λ, (δ_L - δ_R)' = 2Δ/a, φ' = σ/a, δ_s(0) = δ0), so the assembled linear
 system is this kernel's Jacobian.
 
-The creep law is an argument of every function (a compiled function of the
-``solver.creep`` interface); numba compiles one specialisation per law.
+Geometry between the grid nodes is the cubic Hermite interpolant of the node values and
+their central-difference slopes (C¹, so the integrator's error control sees no kinks at the
+nodes; at y = 0 the slopes are ``centre_coefficients``'); beyond the grid each row goes on
+along its end tangent.
+
+The creep law is chosen by ``p[CREEP_LAW]``, the index of a law of the ``solver.creep``
+interface in :data:`CREEP_LAWS` (:func:`creep`). An index rather than a function argument:
+numba types a function argument by its identity, so a kernel taking one would be compiled
+afresh in every process instead of loaded from the on-disk cache.
 """
 
 from __future__ import annotations
@@ -36,36 +43,66 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from solver.creep import heuristic
+
 # Entries of the parameter vector ``p``.
 (SPEED, HALF_DISTANCE, ROLLING_RADIUS, WHEEL_LOAD, GRAVITY_LOAD, F11, F12, F22, F33,
  FRICTION, GYROSCOPIC, FLANGE_CLEARANCE, FLANGE_STIFFNESS, GRID_START, GRID_STEP,
- ANGLE_LEFT_CENTRE, ANGLE_RIGHT_CENTRE, N_PARAMETERS) = range(18)
+ ANGLE_LEFT_CENTRE, ANGLE_RIGHT_CENTRE, CREEP_LAW, N_PARAMETERS) = range(19)
 """SPEED V m/s; HALF_DISTANCE a m; ROLLING_RADIUS r0 m; WHEEL_LOAD W/2 of the creep law N;
 GRAVITY_LOAD W/2 of F_g, T_g (0 without them) N; F11..F33 Kalker's coefficients (N, N·m,
 N·m², N) with the f12 sign applied; FRICTION μ; GYROSCOPIC g·I_wy kg·m²; FLANGE_CLEARANCE
 y_fc m; FLANGE_STIFFNESS k_f N/m; GRID_START, GRID_STEP the geometry grid's first node and
-spacing, m; ANGLE_*_CENTRE δ_s(0) rad."""
+spacing, m; ANGLE_*_CENTRE δ_s(0) rad; CREEP_LAW the law's index in CREEP_LAWS."""
 
-# Rows of the geometry array ``g`` (one column per grid node).
-DELTA_R, ANGLE_LEFT, ANGLE_RIGHT, ROLL, ROLL_SLOPE, N_GEOMETRY = range(6)
+CREEP_LAWS = ("heuristic",)
+"""Names of the creep laws :func:`creep` dispatches to, by index: "heuristic" is App. G's
+(``solver.creep.heuristic.creep_forces``)."""
+
+# Rows of the geometry array ``g`` (one column per grid node): the values of Δr, δ_L, δ_R,
+# φ, then their slopes d/dy in the same order (row + N_FUNCTIONS).
+DELTA_R, ANGLE_LEFT, ANGLE_RIGHT, ROLL, N_FUNCTIONS = range(5)
+N_GEOMETRY = 2 * N_FUNCTIONS
+
+
+@njit(cache=True)
+def creep(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law):
+    """(F_x, F_y, M_z) on the wheel of one patch by the law of index ``law`` in
+    :data:`CREEP_LAWS` (arguments as ``solver.creep.heuristic.creep_forces``)."""
+    if law == 0:
+        return heuristic.creep_forces(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction)
+    raise ValueError("unknown creep law index")
 
 
 @njit(cache=True)
 def _interpolated(g, y, p):
-    """The geometry rows at y: linear between grid nodes, the end segments extended beyond
-    the grid. Returns (Δr, δ_L, δ_R, φ, dφ/dy)."""
-    position = (y - p[GRID_START]) / p[GRID_STEP]
-    last = g.shape[1] - 2
-    k = min(max(int(np.floor(position)), 0), last)
+    """The geometry at y (module docstring): (Δr, δ_L, δ_R, φ, dφ/dy)."""
+    step = p[GRID_STEP]
+    position = (y - p[GRID_START]) / step
+    last = g.shape[1] - 1
+    out = np.empty(N_FUNCTIONS)
+    if position <= 0.0 or position >= last:
+        node = 0 if position <= 0.0 else last
+        offset = (position - node) * step
+        for row in range(N_FUNCTIONS):
+            out[row] = g[row, node] + g[N_FUNCTIONS + row, node] * offset
+        return (out[DELTA_R], out[ANGLE_LEFT], out[ANGLE_RIGHT], out[ROLL],
+                g[N_FUNCTIONS + ROLL, node])
+    k = min(int(np.floor(position)), last - 1)
     t = position - k
-    out = np.empty(N_GEOMETRY)
-    for row in range(N_GEOMETRY):
-        out[row] = (1.0 - t) * g[row, k] + t * g[row, k + 1]
-    return out[DELTA_R], out[ANGLE_LEFT], out[ANGLE_RIGHT], out[ROLL], out[ROLL_SLOPE]
+    t2, t3 = t * t, t * t * t
+    h00, h10, h01, h11 = 2 * t3 - 3 * t2 + 1, t3 - 2 * t2 + t, -2 * t3 + 3 * t2, t3 - t2
+    for row in range(N_FUNCTIONS):
+        out[row] = (h00 * g[row, k] + h10 * step * g[N_FUNCTIONS + row, k]
+                    + h01 * g[row, k + 1] + h11 * step * g[N_FUNCTIONS + row, k + 1])
+    r, m = ROLL, N_FUNCTIONS + ROLL
+    roll_slope = ((6 * t2 - 6 * t) * (g[r, k] - g[r, k + 1]) / step
+                  + (3 * t2 - 4 * t + 1) * g[m, k] + (3 * t2 - 2 * t) * g[m, k + 1])
+    return out[DELTA_R], out[ANGLE_LEFT], out[ANGLE_RIGHT], out[ROLL], roll_slope
 
 
 @njit(cache=True)
-def wheelset_forces(law, y, psi, ydot, psidot, g, p):
+def wheelset_forces(y, psi, ydot, psidot, g, p):
     """Lateral force F_Y (N) and yaw moment M_Z (N·m) on one wheelset (module docstring)."""
     speed, a, r0 = p[SPEED], p[HALF_DISTANCE], p[ROLLING_RADIUS]
     delta_r, angle_left, angle_right, roll, roll_slope = _interpolated(g, y, p)
@@ -75,8 +112,8 @@ def wheelset_forces(law, y, psi, ydot, psidot, g, p):
                                 (-1.0, angle_right, p[ANGLE_RIGHT_CENTRE])):
         xi_x = -side * (a * psidot / speed + delta_r / (2.0 * r0))
         xi_sp = psidot / speed - side * (angle - centre) / r0
-        fx, fy, mz = law(xi_x, xi_y, xi_sp, p[WHEEL_LOAD], p[F11], p[F12], p[F22], p[F33],
-                         p[FRICTION])
+        fx, fy, mz = creep(xi_x, xi_y, xi_sp, p[WHEEL_LOAD], p[F11], p[F12], p[F22], p[F33],
+                           p[FRICTION], int(p[CREEP_LAW]))
         force += fy
         moment += -side * a * fx + mz
     load = p[GRAVITY_LOAD]
@@ -94,7 +131,7 @@ def wheelset_forces(law, y, psi, ydot, psidot, g, p):
 
 
 @njit(cache=True)
-def derivatives(law, x, inverse_mass, stiffness, damping, wheelsets, g, p):
+def derivatives(x, inverse_mass, stiffness, damping, wheelsets, g, p):
     """ẋ = (v, M⁻¹Q) of the state x = (q, v); ``wheelsets`` holds each wheelset's indices
     of y and ψ among the n coordinates."""
     n = stiffness.shape[0]
@@ -102,7 +139,7 @@ def derivatives(law, x, inverse_mass, stiffness, damping, wheelsets, g, p):
     force = -(stiffness @ q) - damping @ v
     for w in range(wheelsets.shape[0]):
         iy, ipsi = wheelsets[w, 0], wheelsets[w, 1]
-        fy, mz = wheelset_forces(law, q[iy], q[ipsi], v[iy], v[ipsi], g, p)
+        fy, mz = wheelset_forces(q[iy], q[ipsi], v[iy], v[ipsi], g, p)
         force[iy] += fy
         force[ipsi] += mz
     dx = np.empty(2 * n)
@@ -112,7 +149,7 @@ def derivatives(law, x, inverse_mass, stiffness, damping, wheelsets, g, p):
 
 
 @njit(cache=True)
-def contact_block(law, x, n, iy, ipsi, g, p, step):
+def contact_block(x, n, iy, ipsi, g, p, step):
     """∂(F_Y, M_Z)/∂(y, ψ, ẏ, ψ̇) of one wheelset at x (2 × 4, central differences)."""
     base = np.array([x[iy], x[ipsi], x[n + iy], x[n + ipsi]])
     block = np.empty((2, 4))
@@ -120,15 +157,15 @@ def contact_block(law, x, n, iy, ipsi, g, p, step):
         plus, minus = base.copy(), base.copy()
         plus[c] += step
         minus[c] -= step
-        f_plus = wheelset_forces(law, plus[0], plus[1], plus[2], plus[3], g, p)
-        f_minus = wheelset_forces(law, minus[0], minus[1], minus[2], minus[3], g, p)
+        f_plus = wheelset_forces(plus[0], plus[1], plus[2], plus[3], g, p)
+        f_minus = wheelset_forces(minus[0], minus[1], minus[2], minus[3], g, p)
         block[0, c] = (f_plus[0] - f_minus[0]) / (2.0 * step)
         block[1, c] = (f_plus[1] - f_minus[1]) / (2.0 * step)
     return block
 
 
 @njit(cache=True)
-def jacobian(law, x, inverse_mass, stiffness, damping, wheelsets, g, p, step):
+def jacobian(x, inverse_mass, stiffness, damping, wheelsets, g, p, step):
     """∂ẋ/∂x: the suspension part exactly, each wheelset's contact by ``contact_block``."""
     n = stiffness.shape[0]
     jac = np.zeros((2 * n, 2 * n))
@@ -138,7 +175,7 @@ def jacobian(law, x, inverse_mass, stiffness, damping, wheelsets, g, p, step):
     jac[n:, n:] = -(inverse_mass @ damping)
     for w in range(wheelsets.shape[0]):
         iy, ipsi = wheelsets[w, 0], wheelsets[w, 1]
-        block = contact_block(law, x, n, iy, ipsi, g, p, step)
+        block = contact_block(x, n, iy, ipsi, g, p, step)
         columns = (iy, ipsi, n + iy, n + ipsi)
         for c in range(4):
             for row in range(n):
