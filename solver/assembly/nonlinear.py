@@ -165,7 +165,13 @@ def assembled_model(spec: AssembledSpec, assumptions: Assumptions = DEFAULT_ASSU
         return locomotive.locomotive(spec, assumptions)
     if isinstance(spec, ThreePieceFreightCarSpec):
         return three_piece.freight_car(spec, assumptions)
-    raise ValueError(f"no assembled model for a {type(spec).__name__}")
+    raise _not_assembled(spec)
+
+
+def _not_assembled(spec: object) -> ValueError:
+    return ValueError(f"no assembled model for a {type(spec).__name__}: nonlinear hunting "
+                      "of the assembled model covers VehicleSpec, LocomotiveSpec and "
+                      "ThreePieceFreightCarSpec")
 
 
 def _spec_table(spec: AssembledSpec) -> ConstraintTable:
@@ -213,6 +219,9 @@ class NonlinearVehicle:
     def of(cls, spec: AssembledSpec, contact: NonlinearContact = NonlinearContact(),
            assumptions: Assumptions = DEFAULT_ASSUMPTIONS,
            configuration: Configuration = "vehicle") -> NonlinearVehicle:
+        """Raises ValueError naming the spec type if its family has no assembly."""
+        if not isinstance(spec, VehicleSpec | LocomotiveSpec | ThreePieceFreightCarSpec):
+            raise _not_assembled(spec)
         a = spec.wheelset.contact_half_distance
         if contact.geometry == "linear":
             centre = linear_geometry(spec)

@@ -98,7 +98,7 @@ def test_mirrored_start_gives_the_mirrored_history(vehicle, critical_speed):
         assert np.abs(a + b).max() <= MIRROR_TOLERANCE * max(np.abs(a).max(), 1e-12), label
 
 
-def test_a_symmetric_table_mirrors_exactly_in_its_geometry():
+def test_the_s1002_uic60_geometry_is_mirror_symmetric():
     geometry = NonlinearVehicle.of(presets.load("locomotive-6axle"),
                                    NonlinearContact(geometry=S1002_UIC60)).geometry
     assert np.abs(geometry.rolling_radius_difference
@@ -120,3 +120,20 @@ def test_ramp_critical_speed_of_a_locomotive_on_s1002():
     assert all(b.persistent for b in result.branch if b.speed >= result.critical_speed)
     assert any(not b.persistent for b in result.branch
                if result.critical_speed - 0.5 <= b.speed < result.critical_speed)
+
+
+def test_a_family_without_an_assembly_is_refused_by_name():
+    with pytest.raises(ValueError, match="FreightWagonSpec"):
+        NonlinearVehicle.of(presets.load("indian-freight-empty"))
+
+
+def test_table_geometry_takes_the_spec_profiles_into_the_linear_model():
+    """With geometry "table" the model's linear constants are the profile pair's centre
+    coefficients, so its linear system is the linearisation of the same table."""
+    spec = presets.load("locomotive-4axle")
+    vehicle = NonlinearVehicle.of(spec, NonlinearContact(geometry="table"))
+    pair = pair_constraints(spec.wheel_rail.wheel_profile, spec.wheel_rail.rail_profile)
+    centre = pair.centre_coefficients(spec.wheelset.contact_half_distance)
+    assert vehicle.geometry.coefficients == centre
+    assert vehicle.spec.wheel_rail.conicity == centre.conicity
+    assert vehicle.spec.wheel_rail.contact_angle_difference == centre.contact_angle_difference
