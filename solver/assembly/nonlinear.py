@@ -315,7 +315,7 @@ def _parameters(spec: Any, geometry: ContactGeometry, contact: NonlinearContact,
 
 
 def simulate(
-    vehicle: NonlinearVehicle,
+    vehicle: NonlinearVehicle | AssembledSpec,
     speed: float,
     duration: float,
     initial_lateral_displacement: float = 0.001,
@@ -333,8 +333,11 @@ def simulate(
     is measured on the first wheelset's lateral displacement (and the carbody's) over the
     final ``window`` s (default a quarter of the run), amplitude floor 1 % of y_fc. Flange
     contact is a spring, so no flange events are recorded and a run never climbs.
+    A spec is run as ``NonlinearVehicle.of(spec)`` (App. C's linear geometry, defaults).
     Raises RuntimeError naming the time if the integration fails.
     """
+    if not isinstance(vehicle, NonlinearVehicle):
+        vehicle = NonlinearVehicle.of(vehicle)
     if initial_state is None:
         x0 = vehicle.centred_displacement(initial_lateral_displacement)
     else:

@@ -12,6 +12,7 @@ from solver import presets
 from solver.assembly.nonlinear import NonlinearContact, NonlinearVehicle, simulate
 from solver.assembly.nonlinear_critical_speed import ramp_critical_speed
 from solver.contact.tables import pair_constraints
+from solver.nonlinear.simulation import SimulationResult
 from solver.stability.critical_speed import SpeedGrid, scan
 
 S1002_UIC60 = pair_constraints("s1002", "uic60")
@@ -137,3 +138,10 @@ def test_table_geometry_takes_the_spec_profiles_into_the_linear_model():
     assert vehicle.geometry.coefficients == centre
     assert vehicle.spec.wheel_rail.conicity == centre.conicity
     assert vehicle.spec.wheel_rail.contact_angle_difference == centre.contact_angle_difference
+
+
+def test_simulate_takes_a_spec_and_returns_the_wagons_result_type():
+    run = simulate(presets.load("locomotive-4axle"), 20.0, 1.0)
+    assert isinstance(run, SimulationResult)
+    assert {"wheelset1.lateral", "carbody.roll_velocity"} <= set(run.states)
+    assert run.summary()["flange_contacts"] == 0 and not run.climbed
