@@ -48,7 +48,7 @@ from solver.stability.wheelrail import (
 Array = NDArray[np.float64]
 AssembledSpec = VehicleSpec | LocomotiveSpec | ThreePieceFreightCarSpec
 Configuration = Literal["vehicle", "truck6"]
-CreepLaw = Literal["heuristic"]
+CreepLaw = Literal["mit-heuristic"]
 """A creep law of ``solver.assembly.nonlinear_kernel.CREEP_LAWS``."""
 
 FLANGE_STIFFNESS = 14.67e7
@@ -151,7 +151,7 @@ class NonlinearContact:
     friction_coefficient: float | None = None
     flange_clearance: float | None = None
     flange_stiffness: float = FLANGE_STIFFNESS
-    creep_law: CreepLaw = "heuristic"
+    creep_law: CreepLaw = "mit-heuristic"
 
 
 def assembled_model(spec: AssembledSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS,

@@ -55,8 +55,8 @@ N·m², N) with the f12 sign applied; FRICTION μ; GYROSCOPIC g·I_wy kg·m²; F
 y_fc m; FLANGE_STIFFNESS k_f N/m; GRID_START, GRID_STEP the geometry grid's first node and
 spacing, m; ANGLE_*_CENTRE δ_s(0) rad; CREEP_LAW the law's index in CREEP_LAWS."""
 
-CREEP_LAWS = ("heuristic",)
-"""Names of the creep laws :func:`creep` dispatches to, by index: "heuristic" is App. G's
+CREEP_LAWS = ("mit-heuristic",)
+"""Names of the creep laws :func:`creep` dispatches to, by index: "mit-heuristic" is App. G's
 (``solver.creep.heuristic.creep_forces``)."""
 
 # Rows of the geometry array ``g`` (one column per grid node): the values of Δr, δ_L, δ_R,
