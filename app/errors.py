@@ -13,6 +13,10 @@ class ServiceError(Exception):
         super().__init__(detail)
         self.detail = detail
 
+    def headers(self) -> dict[str, str] | None:
+        """HTTP headers the problem response carries (none by default)."""
+        return None
+
 
 class NotFound(ServiceError):
     status, title = 404, "Not found"
@@ -43,3 +47,19 @@ class BodyTooLarge(ServiceError):
 
 class Unauthorized(ServiceError):
     status, title = 401, "Unauthorized"
+
+    def headers(self) -> dict[str, str] | None:
+        return {"WWW-Authenticate": "Bearer"}
+
+
+class Unavailable(ServiceError):
+    """503: the server cannot take the request now; ``Retry-After`` says when to retry (s)."""
+
+    status, title = 503, "Service unavailable"
+
+    def __init__(self, detail: str, retry_after: int):
+        super().__init__(detail)
+        self.retry_after = retry_after
+
+    def headers(self) -> dict[str, str] | None:
+        return {"Retry-After": str(self.retry_after)}

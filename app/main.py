@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from fastapi import Depends, FastAPI
-from fastapi.openapi.utils import get_openapi
 
 from app import ui
 from app.analyses.endpoints import router as analyses_router
-from app.api import health, metrics, problems
+from app.api import document, health, metrics, problems
 from app.api.access_log import AccessLog
+from app.api.compute import ComputePool
 from app.api.deps import reject_unknown_query, require_token
 from app.api.limits import BodyLimit
 from app.api.server_files import RefuseServerFiles
@@ -36,6 +34,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                   docs_url=None, redoc_url=None)  # served offline by app.ui
     app.state.settings = settings
     app.state.db = Database(settings.database_url)
+    app.state.compute = ComputePool(settings.compute_threads, settings.compute_queue)
     strict = Depends(reject_unknown_query)
     guarded = [Depends(require_token), strict]
     app.include_router(health.router, dependencies=[strict])
@@ -50,33 +49,5 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(AccessLog, metrics=app.state.metrics)
     # FastAPI's documented way to customise the schema is to replace the method on the
     # instance; mypy rejects assigning to a method, and there is no typed hook for it
-    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
+    app.openapi = lambda: document.openapi(app)  # type: ignore[method-assign]
     return app
-
-
-def _openapi(app: FastAPI) -> dict[str, Any]:
-    """The OpenAPI document, with error responses under application/problem+json."""
-    if app.openapi_schema is None:
-        schema = get_openapi(title=app.title, version=app.version,
-                             description=app.description, routes=app.routes)
-        for path in schema["paths"].values():
-            for operation in path.values():
-                for status, response in operation.get("responses", {}).items():
-                    content = response.get("content", {})
-                    if int(status) >= 400 and content:
-                        schema_of = next(iter(content.values()))
-                        response["content"] = {problems.MEDIA_TYPE: schema_of}
-        _describe_nested_models(schema["components"]["schemas"])
-        app.openapi_schema = schema
-    return app.openapi_schema
-
-
-def _describe_nested_models(schemas: dict[str, Any]) -> None:
-    """A property that is a bare ``$ref`` to a model gets that model's description."""
-    for model in schemas.values():
-        for prop in model.get("properties", {}).values():
-            ref = prop.get("$ref", "")
-            if ref and "description" not in prop:
-                target = schemas.get(ref.rsplit("/", 1)[-1], {})
-                if "description" in target:
-                    prop["description"] = target["description"]

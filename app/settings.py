@@ -50,6 +50,12 @@ class Settings(BaseSettings):
     heartbeat_seconds: float = Field(
         default=5.0, gt=0, description="Interval of lease renewal and worker heartbeat, s"
     )
+    compute_threads: int = Field(
+        default=2, gt=0, description="Threads of the API's synchronous computations "
+                                     "(POST /contact, GET /contact/...)")
+    compute_queue: int = Field(
+        default=8, ge=0, description="Synchronous computations that may wait for a thread; "
+                                     "more are answered 503 with Retry-After")
     poll_seconds: float = Field(
         default=0.2, gt=0, description="Idle worker's wait between claim attempts, s"
     )

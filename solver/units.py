@@ -38,11 +38,14 @@ MAX_UNIT_EXPONENT = 9
 """Largest |exponent| on a unit (``m**2``); any more is no physical unit."""
 MAX_PAREN_DEPTH = 2
 
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d{1,4})?")
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d{1,4})?", re.ASCII)
 _TOKEN = re.compile(
     r"\s*(?:(?P<power>\*\*|\^)|(?P<op>[*/·⋅])|(?P<paren>[()])"
-    r"|(?P<exponent>[+-]?\d+(?:\.\d+)?)|(?P<name>[A-Za-z_°µμΩ%][A-Za-z0-9_]*))"
+    r"|(?P<exponent>[+-]?\d+(?:\.\d+)?)|(?P<name>[A-Za-z_°µμΩ%][A-Za-z0-9_]*))",
+    re.ASCII,
 )
+"""ASCII digits only (``re.ASCII``): Python's ``\\d`` and ``float`` also read Arabic-Indic or
+fullwidth digits, which no unit string of a spec means."""
 
 
 def to_si(value: Any, si_unit: str) -> float:
@@ -82,6 +85,9 @@ def parse_quantity(text: str) -> tuple[float, pint.Unit]:
     text = text.strip()
     if len(text) > MAX_QUANTITY_LENGTH:
         raise ValueError(f"a quantity string may have at most {MAX_QUANTITY_LENGTH} characters")
+    if any(char.isdigit() and not char.isascii() for char in text):
+        raise ValueError(f"cannot parse {text!r} as a quantity: write numbers with the ASCII "
+                         "digits 0-9")
     number = _NUMBER.match(text)
     if number is None:
         raise ValueError(f"cannot parse {text!r} as a quantity: it must start with a number")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from typing import Any, cast
 
-from pydantic import TypeAdapter
+from pydantic import BaseModel, TypeAdapter
 
 from app.db.engine import Database
 from app.db.tables import Analysis
@@ -40,16 +40,15 @@ def run_stability(claim: Claim, db: Database) -> dict[str, Any]:
     ``solver.nonlinear.critical_speed``) with the stored options; the result as JSON (SI)."""
     spec, stored = _load(claim, db)
     options = STABILITY_OPTIONS.validate_python(stored)
-    if isinstance(options, NonlinearOptions):
-        # submission (check_spec_family) only queues nonlinear options for the freight wagon
-        wagon = cast(FreightWagonSpec, spec)
-        out: dict[str, Any] = json.loads(
-            nonlinear.critical_speed(wagon, **options.arguments()).model_dump_json())
-        return out
     try:
-        result = stability.analyze(spec, model=options.model, truck=options.truck,
-                                   grid=options.grid())
-    except SpecError as exc:
+        if isinstance(options, NonlinearOptions):
+            # submission (check_spec_family) only queues nonlinear options for the wagon
+            wagon = cast(FreightWagonSpec, spec)
+            result: BaseModel = nonlinear.critical_speed(wagon, **options.arguments())
+        else:
+            result = stability.analyze(spec, model=options.model, truck=options.truck,
+                                       grid=options.grid())
+    except SpecError as exc:  # a cross-field rule only the model checks (both methods)
         raise PermanentJobError("invalid_spec", str(exc), exc.errors) from None
     data: dict[str, Any] = json.loads(result.model_dump_json())  # NaN and inf become null
     return data

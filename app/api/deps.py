@@ -29,11 +29,12 @@ DatabaseDep = Annotated[Database, Depends(_database)]
 SettingsDep = Annotated[Settings, Depends(_settings)]
 
 
-def require_token(
+async def require_token(
     settings: SettingsDep,
     credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
 ) -> None:
-    """401 unless the request carries ``Authorization: Bearer <RAILDYN_API_TOKEN>``."""
+    """401 unless the request carries ``Authorization: Bearer <RAILDYN_API_TOKEN>`` (async:
+    it does no I/O, so it never waits for a thread)."""
     if settings.api_token is None:
         return
     given = credentials.credentials if credentials is not None else ""
@@ -42,7 +43,7 @@ def require_token(
                            "(the value of RAILDYN_API_TOKEN)")
 
 
-def reject_unknown_query(request: Request) -> None:
+async def reject_unknown_query(request: Request) -> None:
     """422 for query parameters the route does not declare (a typo such as ``?stauts=``
     would otherwise be ignored silently)."""
     route = request.scope["route"]

@@ -38,8 +38,9 @@ class NotReady(ServiceError):
 
 
 @router.get("/health", responses=responses(422))
-def health() -> Health:
-    """Liveness: the API process answers (no token needed)."""
+async def health() -> Health:
+    """Liveness: the API process answers (no token needed). Run on the event loop, so a
+    busy thread pool never delays it."""
     return Health(status="ok")
 
 

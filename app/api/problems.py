@@ -16,7 +16,7 @@ from starlette.exceptions import HTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from app.db.engine import UNAVAILABLE
-from app.errors import InvalidInput, ServiceError, Unauthorized
+from app.errors import InvalidInput, ServiceError
 from app.vehicles import FAMILY_TAGS
 
 MEDIA_TYPE = "application/problem+json"
@@ -86,9 +86,8 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(ServiceError)
     async def _service_error(_: Request, exc: ServiceError) -> JSONResponse:
         errors = exc.errors if isinstance(exc, InvalidInput) else None
-        headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
         return problem_response(exc.status, exc.detail, title=exc.title, errors=errors,
-                                headers=headers)
+                                headers=exc.headers())
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(_: Request, exc: RequestValidationError) -> JSONResponse:

@@ -13,20 +13,24 @@ start of flange contact.
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import numpy as np
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Request
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from app.api.compute import compute_pool
 from app.api.problems import responses
+from app.api.quantities import BoundedQuantity
 from app.errors import InvalidInput, NotFound
 from solver.contact import library
 from solver.contact.delta_r import checked_points, parse_delta_r_csv
 from solver.contact.geometry import TrackLayout
+from solver.contact.library import STANDARD_GAUGE
 from solver.contact.profiles import Kind, Profile, validated
 from solver.contact.report import (
     DEFAULT_AMPLITUDES,
+    GRID_STEP,
     ContactReport,
     Wheelset,
     contact_report,
@@ -45,7 +49,37 @@ stays under the body limit (RAILDYN_MAX_BODY_BYTES, 1 MB by default)."""
 MAX_POINTS = 5_000
 """Largest inline point list (points)."""
 
-Point = tuple[float, float]
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+Point = tuple[FiniteFloat, FiniteFloat]
+
+MIN_AMPLITUDE = GRID_STEP
+"""Smallest amplitude, m: one node spacing of the contact table (EN 15302 asks for 1-6 mm)."""
+# to mypy each is the float it validates to (BoundedQuantity builds an Annotated type at
+# run time, as solver.spec.quantities does)
+if TYPE_CHECKING:
+    Amplitude = float
+    Gauge = float
+    Inclination = float
+    GaugeDepth = float
+    BackToBack = float
+    DiameterDifference = float
+else:
+    Amplitude = BoundedQuantity("m", minimum=MIN_AMPLITUDE, maximum=0.05,
+                                what="a wheelset amplitude (0.1 mm to 50 mm)")
+    Gauge = BoundedQuantity("m", minimum=GAUGE_RANGE[0], maximum=GAUGE_RANGE[1],
+                            what="the gauges the built-in profiles are laid out for")
+    Inclination = BoundedQuantity(
+        "rad", minimum=-0.1, maximum=0.1,
+        what="a rail inclination (track standards use 1/20 to 1/40, i.e. 0.05 to 0.025 rad)")
+    GaugeDepth = BoundedQuantity(
+        "m", exclusive_minimum=0.0, maximum=0.03,
+        what="a gauge point below the rail top (EN 13848: 14 mm; AAR: 5/8 in)")
+    BackToBack = BoundedQuantity(
+        "m", minimum=1.30, maximum=1.42,
+        what="a back-to-back distance near standard gauge (EN 13260: 1357-1363 mm)")
+    DiameterDifference = BoundedQuantity(
+        "m", minimum=-0.02, maximum=0.02,
+        what="a left-right wheel diameter difference on one axle (at most 20 mm)")
 
 
 class ProfileInput(BaseModel):
@@ -108,18 +142,19 @@ class ContactRequest(BaseModel):
     rail_right: ProfileField | None = Field(default=None, description="Right rail")
     delta_r: DeltaRInput | None = Field(
         default=None, description="Δr(y) instead of profiles (then no layout fields)")
-    amplitude: list[str | float] | None = Field(
+    amplitude: list[Amplitude] | None = Field(
         default=None, max_length=200,
-        description="Wheelset amplitudes for the equivalent conicity (default 1-6 mm)")
-    gauge: str | float = Field(default="1435 mm", description="Track gauge")
-    inclination: float | None = Field(
+        description="Wheelset amplitudes for the equivalent conicity (default 1-6 mm), each "
+                    f"at least {MIN_AMPLITUDE * 1e3:g} mm (one step of the contact table)")
+    gauge: Gauge = Field(default=STANDARD_GAUGE, description="Track gauge, m (1.435)")
+    inclination: Inclination | None = Field(
         default=None, description="Rail inclination, rad (default: the rail's; files 0)")
-    gauge_depth: str | float | None = Field(
+    gauge_depth: GaugeDepth | None = Field(
         default=None, description="Gauge point below the rail top (default: the rail's)")
-    back_to_back: str | float | None = Field(
+    back_to_back: BackToBack | None = Field(
         default=None, description="Back-to-back distance (default 1360 mm for S1002/files)")
-    wheel_diameter_difference: str | float = Field(
-        default="0 mm", description="Left minus right wheel diameter")
+    wheel_diameter_difference: DiameterDifference = Field(
+        default=0.0, description="Left minus right wheel diameter, m")
     include_functions: bool = Field(default=False, description="Include the contact table")
 
     @model_validator(mode="after")
@@ -133,13 +168,13 @@ class ContactRequest(BaseModel):
         return self
 
 
-@router.get("/{wheel}/{rail}", responses=responses(401, 404, 422))
-def get_contact(
-    wheel: str, rail: str,
-    amplitude: Annotated[list[str] | None, Query(
-        description="Wheelset amplitudes for the equivalent conicity, m or with units "
-                    "(\"3 mm\"); repeat the parameter for several (default 1-6 mm)")] = None,
-    gauge: Annotated[str, Query(description="Track gauge, m or with units")] = "1435 mm",
+@router.get("/{wheel}/{rail}", responses=responses(401, 404, 422, 503))
+async def get_contact(
+    wheel: str, rail: str, request: Request,
+    amplitude: Annotated[list[Amplitude] | None, Query(
+        description="Wheelset amplitudes for the equivalent conicity, with units (\"3 mm\"); "
+                    "repeat the parameter for several (default 1-6 mm)")] = None,
+    gauge: Annotated[Gauge, Query(description="Track gauge, with units")] = STANDARD_GAUGE,
 ) -> ContactReport:
     """Contact report of the built-in pair WHEEL/RAIL (e.g. s1002/uic60, aar-1-20-new/worn-rail)."""
     known = library.names()
@@ -148,28 +183,28 @@ def get_contact(
     if rail not in known["rail"]:
         raise NotFound("rail profile", rail)
     try:
-        amplitudes = tuple(to_si(a, "m") for a in amplitude) if amplitude else DEFAULT_AMPLITUDES
-        gauge_m = to_si(gauge, "m")
+        return await compute_pool(request).run(
+            contact_report, f"{wheel}/{rail}", amplitudes=_amplitudes(amplitude), gauge=gauge)
     except ValueError as exc:
-        raise InvalidInput([("query", str(exc))]) from None
-    _check_gauge(gauge_m, "query.gauge")
-    try:
-        return contact_report(f"{wheel}/{rail}", amplitudes=amplitudes, gauge=gauge_m)
-    except ValueError as exc:
-        raise InvalidInput([("query.amplitude", str(exc))]) from None
+        raise InvalidInput([("amplitude", str(exc))]) from None
 
 
-@router.post("", responses=responses(400, 401, 413, 422))
-def post_contact(request: ContactRequest) -> ContactReport:
+@router.post("", responses=responses(400, 401, 413, 422, 503))
+async def post_contact(body: ContactRequest, request: Request) -> ContactReport:
     """Contact report of the wheelset in the body (profiles by name, points or file text),
-    or the conicity part of it for a Δr table."""
+    or the conicity part of it for a Δr table. Computed in the server's bounded pool of
+    synchronous work: 503 with Retry-After when it is full."""
+    return await compute_pool(request).run(_report, body)
+
+
+def _report(request: ContactRequest) -> ContactReport:
     amplitudes = _amplitudes(request.amplitude)
     if request.delta_r is not None:
         y, delta_r = _delta_r(request.delta_r)
         try:
             return delta_r_report(y, delta_r, amplitudes=amplitudes)
         except ValueError as exc:
-            raise InvalidInput([("body.amplitude", str(exc))]) from None
+            raise InvalidInput([("amplitude", str(exc))]) from None
     names, profiles = {}, {}
     for field in ("wheel", "rail", "wheel_right", "rail_right"):
         value = getattr(request, field)
@@ -181,34 +216,18 @@ def post_contact(request: ContactRequest) -> ContactReport:
     try:
         table = wheelset.table(layout)
     except ValueError as exc:
-        raise InvalidInput([("body", str(exc))]) from None
+        raise InvalidInput([("(root)", str(exc))]) from None
     all_names = (names["wheel"], names["rail"], names.get("wheel_right", names["wheel"]),
                  names.get("rail_right", names["rail"]))
     try:
         return table_report(table, all_names, amplitudes=amplitudes,
                             include_functions=request.include_functions)
     except ValueError as exc:
-        raise InvalidInput([("body.amplitude", str(exc))]) from None
+        raise InvalidInput([("amplitude", str(exc))]) from None
 
 
-def _check_gauge(gauge: float, field: str) -> None:
-    if not GAUGE_RANGE[0] <= gauge <= GAUGE_RANGE[1]:
-        message = (f"gauge must lie between {GAUGE_RANGE[0]} and {GAUGE_RANGE[1]} m for these "
-                   "profiles")
-        raise InvalidInput([(field, message)])
-
-
-def _si(value: str | float, field: str) -> float:
-    try:
-        return float(value) if isinstance(value, (int, float)) else to_si(value, "m")
-    except ValueError as exc:
-        raise InvalidInput([(field, str(exc))]) from None
-
-
-def _amplitudes(values: list[str | float] | None) -> tuple[float, ...]:
-    if not values:
-        return DEFAULT_AMPLITUDES
-    return tuple(_si(v, f"body.amplitude.{i}") for i, v in enumerate(values))
+def _amplitudes(values: list[float] | None) -> tuple[float, ...]:
+    return tuple(values) if values else DEFAULT_AMPLITUDES
 
 
 def _profile(value: ProfileField, field: str) -> tuple[str, Profile]:
@@ -217,7 +236,7 @@ def _profile(value: ProfileField, field: str) -> tuple[str, Profile]:
     if isinstance(value, str):
         if value not in library.names()[kind]:
             message = f"unknown built-in {kind} {value!r}; built-in: {library.names()[kind]}"
-            raise InvalidInput([(f"body.{field}", message)])
+            raise InvalidInput([(f"{field}", message)])
         return value, library.profile(value)
     label = f"{value.name} ({field})"
     try:
@@ -228,7 +247,7 @@ def _profile(value: ProfileField, field: str) -> tuple[str, Profile]:
             return label, validated(points[:, 0], points[:, 1], labels, kind=kind, name=label)
         return label, library.parse_profile(value.text or "", value.format, kind, name=label)
     except ValueError as exc:
-        raise InvalidInput([(f"body.{field}", str(exc))]) from None
+        raise InvalidInput([(f"{field}", str(exc))]) from None
 
 
 def _delta_r(value: DeltaRInput) -> tuple[np.ndarray, np.ndarray]:
@@ -240,26 +259,20 @@ def _delta_r(value: DeltaRInput) -> tuple[np.ndarray, np.ndarray]:
         checked_points(points[:, 0], points[:, 1], name="delta_r.points")
         return points[:, 0], points[:, 1]
     except ValueError as exc:
-        raise InvalidInput([("body.delta_r", str(exc))]) from None
+        raise InvalidInput([("delta_r", str(exc))]) from None
 
 
 def _layout(request: ContactRequest, names: dict[str, str]) -> TrackLayout:
     """Track layout: defaults from the left wheel and rail when they are built-in (uploads
     take the file defaults of ``solver.contact.library``), then the body's values."""
-    gauge = _si(request.gauge, "body.gauge")
-    _check_gauge(gauge, "body.gauge")
-    gauge_depth = None if request.gauge_depth is None else _si(request.gauge_depth,
-                                                               "body.gauge_depth")
-    back_to_back = None if request.back_to_back is None else _si(request.back_to_back,
-                                                                 "body.back_to_back")
-    diameter_difference = _si(request.wheel_diameter_difference,
-                              "body.wheel_diameter_difference")
     builtin = library.names()
     wheel = names["wheel"] if names["wheel"] in builtin["wheel"] else ""
     rail = names["rail"] if names["rail"] in builtin["rail"] else ""
     try:
-        return library.layout(wheel, rail, gauge=gauge, inclination=request.inclination,
-                              gauge_depth=gauge_depth, back_to_back=back_to_back,
-                              wheel_diameter_difference=diameter_difference)
+        return library.layout(wheel, rail, gauge=request.gauge,
+                              inclination=request.inclination,
+                              gauge_depth=request.gauge_depth,
+                              back_to_back=request.back_to_back,
+                              wheel_diameter_difference=request.wheel_diameter_difference)
     except ValueError as exc:
-        raise InvalidInput([("body.back_to_back", str(exc))]) from None
+        raise InvalidInput([("back_to_back", str(exc))]) from None

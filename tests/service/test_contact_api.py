@@ -1,5 +1,7 @@
 """GET /contact/{wheel}/{rail}: equivalent conicity of built-in pairs in the API."""
 
+import time
+
 import pytest
 from fastapi.testclient import TestClient
 
@@ -74,12 +76,12 @@ def test_post_with_a_delta_r_table(client):
 
 
 @pytest.mark.parametrize("body, field, text", [
-    ({"wheel": "/etc/passwd", "rail": "uic60"}, "body.wheel", "unknown built-in wheel"),
+    ({"wheel": "/etc/passwd", "rail": "uic60"}, "wheel", "unknown built-in wheel"),
     ({"wheel": "s1002", "rail": {"format": "csv", "text": "0,0\n10,1\n5,2\n20,3\n30,4\n"}},
-     "body.rail", "line 3"),
+     "rail", "line 3"),
     ({"wheel": "s1002"}, "(root)", "give `wheel` and `rail`"),
     ({"wheel": {"format": "points", "points": [[0, 0], [1, 0.05]]}, "rail": "uic60"},
-     "body.wheel", "at least 4 points"),
+     "wheel", "at least 4 points"),
 ])
 def test_post_names_the_bad_field(client, body, field, text):
     response = client.post("/contact", json=body)
@@ -95,3 +97,44 @@ def test_post_refuses_an_oversized_profile_text(client):
     response = client.post("/contact", json=body)
     assert response.status_code == 422
     assert response.json()["errors"][0]["field"].startswith("wheel")
+
+
+S1002_UIC60 = '"wheel": "s1002", "rail": "uic60"'
+HOSTILE_LAYOUTS = [
+    ('"gauge_depth": 0', "gauge_depth"),
+    ('"gauge_depth": -1e-9', "gauge_depth"),
+    ('"gauge_depth": "-5 mm"', "gauge_depth"),
+    ('"inclination": 1e6', "inclination"),
+    ('"inclination": 12.566370614359172', "inclination"),
+    ('"inclination": NaN', "inclination"),
+    ('"back_to_back": NaN', "back_to_back"),
+    ('"back_to_back": Infinity', "back_to_back"),
+    ('"back_to_back": "2 m"', "back_to_back"),
+    ('"wheel_diameter_difference": -Infinity', "wheel_diameter_difference"),
+    ('"wheel_diameter_difference": "0.5 m"', "wheel_diameter_difference"),
+    ('"amplitude": [1e-300]', "amplitude.0"),
+    ('"amplitude": ["3 mm", NaN]', "amplitude.1"),
+    ('"gauge": "１４３５ mm"', "gauge"),
+    ('"gauge_depth": "١٤ mm"', "gauge_depth"),
+]
+"""Bodies that once reached the solver (a 500, numbers for a 1e6 rad rail, or a misleading
+422 after a second of computing): raw JSON, as NaN and Infinity are not JSON numbers."""
+
+
+@pytest.mark.parametrize("extra, field", HOSTILE_LAYOUTS)
+def test_hostile_layout_is_refused_at_the_schema(client, extra, field):
+    started = time.perf_counter()
+    response = client.post("/contact", content=f"{{{S1002_UIC60}, {extra}}}",
+                           headers={"Content-Type": "application/json"})
+    elapsed = time.perf_counter() - started
+    assert response.status_code == 422, response.text
+    assert [e["field"] for e in response.json()["errors"]] == [field]
+    assert elapsed < 0.2, f"{elapsed:.3f} s: the body reached the solver"
+
+
+def test_layout_bounds_are_standard_keywords_of_the_property(client):
+    schema = client.get("/openapi.json").json()["components"]["schemas"]["ContactRequest"]
+    depth = schema["properties"]["gauge_depth"]
+    assert depth["exclusiveMinimum"] == 0 and depth["maximum"] == 0.03
+    assert {"type": "null"} in depth["anyOf"]
+    assert schema["properties"]["inclination"]["maximum"] == 0.1

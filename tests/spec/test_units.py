@@ -66,3 +66,10 @@ def test_any_string_of_unit_characters_is_answered_quickly(text):
     """Whatever the string, the answer is a float or a ValueError, within the deadline."""
     with contextlib.suppress(ValueError):
         to_si(text, "N/m")
+
+
+@pytest.mark.parametrize("text", ["١٠٠٠٠٠ lbf/ft", "１２０ mph", "1.5e٣ N/m", "2 m**²"])
+def test_digits_outside_ascii_are_refused(text):
+    """Python's float() reads Arabic-Indic and fullwidth digits; a unit string does not."""
+    with pytest.raises(ValueError, match="ASCII digits"):
+        to_si(text, "N/m")

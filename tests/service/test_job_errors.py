@@ -1,0 +1,45 @@
+"""How analyses fail: the error types a job reports are the ones the schema declares."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from app.analyses import service, tasks
+from app.analyses.schemas import StabilityRequest
+from app.db.engine import Database
+from app.db.migrations import upgrade
+from app.queue import jobs
+from app.queue.worker import PermanentJobError
+from app.settings import Settings
+from solver.spec import SpecError
+
+
+@pytest.fixture
+def db(tmp_path: Path):  # type: ignore[no-untyped-def]
+    url = f"sqlite:///{tmp_path / 'raildyn.db'}"
+    upgrade(url)
+    database = Database(url)
+    yield database
+    database.dispose()
+
+
+def test_a_spec_the_nonlinear_model_refuses_is_invalid_spec(db, monkeypatch):
+    """A cross-field rule that only the wagon's model checks fails the job as invalid_spec
+    naming the field, as it does for the linear method (not solver_error)."""
+    request = StabilityRequest.model_validate(
+        {"preset": "indian-freight-empty", "options": {"method": "nonlinear"}})
+    service.submit(db, Settings(database_url="sqlite://"), request)
+    claim = jobs.claim(db, "w:1:a", lease_seconds=30, max_deaths=3)
+    assert claim is not None
+
+    def refuse(*_args, **_kwargs):  # type: ignore[no-untyped-def]
+        raise SpecError([("wheel_rail.flange_clearance", "must be positive")])
+
+    monkeypatch.setattr(tasks.nonlinear, "critical_speed", refuse)
+    with pytest.raises(PermanentJobError) as failure:
+        tasks.run_stability(claim, db)
+    assert failure.value.as_error() == {
+        "type": "invalid_spec", "message": "wheel_rail.flange_clearance: must be positive",
+        "errors": [{"field": "wheel_rail.flange_clearance", "message": "must be positive"}]}
