@@ -16,14 +16,14 @@ from app.analyses.schemas import (
     Status,
 )
 from app.api.deps import DatabaseDep, SettingsDep
-from app.api.problems import responses
+from app.api.problems import DATABASE_ERRORS, responses
 from app.errors import Conflict, NotFound
 from app.plots.analysis import analysis_plots
 from app.plots.render import IMAGE_RESPONSE, MEDIA_TYPES, ImageFormat, render
 from app.plots.schemas import PlotLink
 from app.plots.units import UnitSystem
 
-router = APIRouter(prefix="/analyses", tags=["analyses"])
+router = APIRouter(prefix="/analyses", tags=["analyses"], responses=DATABASE_ERRORS)
 SUBMIT = {202: {"description": "Accepted: poll the Location", "headers": {
     "Location": {"description": "Path of the new analysis (GET it for status and result)",
                  "schema": {"type": "string"}}}}, **responses(400, 401, 413, 422)}

@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, Field, model_validator
 
+from app.api.problems import FieldProblem
 from app.plots.schemas import PlotLink
 from app.vehicles import VehicleInput
 from solver.curving.condition import CurveCondition
@@ -73,15 +74,26 @@ class CurvingRequest(VehicleInput):
         return nest_flat_options("curving", body)
 
 
+JobErrorType = Literal["invalid_spec", "invalid_options", "no_equilibrium", "solver_error",
+                       "timeout", "worker_died", "internal", "unknown_kind", "missing"]
+"""Every ``error.type`` a worker writes (app/analyses/tasks.py, app/studies/tasks.py,
+app/queue/worker.py, app/queue/jobs.py; tests/service/test_job_errors.py keeps them equal)."""
+
+
 class JobError(BaseModel):
     """Why an analysis failed."""
 
-    type: str = Field(description="Kind of failure: invalid_spec, invalid_options, "
-                                  "no_equilibrium, timeout, worker_died, internal")
+    type: JobErrorType = Field(description=(
+        "invalid_spec: the spec breaks a rule only the model checks (errors[] names the "
+        "fields); invalid_options: the options do not suit the spec; no_equilibrium: no "
+        "curving equilibrium; solver_error: a deterministic failure of the solver (not "
+        "retried); timeout: longer than RAILDYN_JOB_TIMEOUT; worker_died: the worker died "
+        "RAILDYN_MAX_DEATHS times; internal: a machine fault, after RAILDYN_MAX_ATTEMPTS "
+        "attempts; unknown_kind: no worker runs this job kind (a version skew); missing: the "
+        "analysis or study was deleted while queued"))
     message: str = Field(description="What went wrong and how to fix it")
-    errors: list[dict[str, str]] = Field(
-        default_factory=list, description="Per-field problems: {field, message}"
-    )
+    errors: list[FieldProblem] = Field(
+        default_factory=list, description="Per-field problems (invalid_spec)")
 
 
 class AnalysisOut(BaseModel):

@@ -11,13 +11,18 @@ from sqlalchemy import func, select, text
 from sqlalchemy.exc import SQLAlchemyError
 
 from app.api.deps import DatabaseDep, SettingsDep
-from app.api.problems import responses
+from app.api.problems import (
+    DATABASE_ERRORS,
+    RETRY_AFTER_SECONDS,
+    SERVER_ERRORS,
+    responses,
+)
 from app.db.engine import Database
 from app.db.tables import Worker
-from app.errors import ServiceError
+from app.errors import Unavailable
 from app.settings import Settings
 
-router = APIRouter(tags=["health"])
+router = APIRouter(tags=["health"], responses=SERVER_ERRORS)
 
 
 class Health(BaseModel):
@@ -33,8 +38,9 @@ class Readiness(BaseModel):
     workers: int = Field(description="Workers that heartbeat within the lease time (count)")
 
 
-class NotReady(ServiceError):
-    status, title = 503, "Service unavailable"
+class NotReady(Unavailable):
+    def __init__(self, detail: str):
+        super().__init__(detail, retry_after=RETRY_AFTER_SECONDS)
 
 
 @router.get("/health", responses=responses(422))
@@ -56,10 +62,10 @@ def live_workers(db: Database, settings: Settings) -> int:
         ) or 0
 
 
-ready_router = APIRouter(tags=["health"])
+ready_router = APIRouter(tags=["health"], responses=DATABASE_ERRORS)
 
 
-@ready_router.get("/ready", responses=responses(401, 422, 503))
+@ready_router.get("/ready", responses=responses(401, 422))
 def ready(db: DatabaseDep, settings: SettingsDep) -> Readiness:
     """Readiness: 200 when the database answers and at least one worker is alive, else 503."""
     try:

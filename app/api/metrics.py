@@ -29,7 +29,7 @@ from prometheus_client.registry import Collector
 from sqlalchemy import Row, Select, case, func, select
 
 from app.api.health import live_workers
-from app.api.problems import responses
+from app.api.problems import DATABASE_ERRORS, responses
 from app.db.engine import Database
 from app.db.tables import Job
 from app.queue import jobs
@@ -115,13 +115,13 @@ class Metrics:
         self.request_seconds.labels(method).observe(seconds)
 
 
-router = APIRouter(tags=["health"])
+router = APIRouter(tags=["health"], responses=DATABASE_ERRORS)
 
 
-@router.get("/metrics", responses={
+@router.get("/metrics", response_class=Response, responses={
     200: {"content": {"text/plain": {"schema": {"type": "string"}}},
           "description": "Prometheus text exposition format"},
-    **responses(401, 422, 503)})
+    **responses(401, 422)})
 def metrics(request: Request) -> Response:
     """Prometheus metrics: queue depth by state, job durations, failures, workers, HTTP."""
     body = generate_latest(request.app.state.metrics.registry)

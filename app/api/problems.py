@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import logging
 import re
 import secrets
@@ -29,8 +30,12 @@ log = logging.getLogger("raildyn.api")
 class FieldProblem(BaseModel):
     """One invalid field."""
 
-    field: str = Field(description="Dotted path of the field in the request, e.g. "
-                                   "spec.primary.lateral_stiffness (query parameters by name)")
+    field: str = Field(description=(
+        "Where the problem is: the dotted path of the field from the root of the JSON body "
+        "(spec.primary.lateral_stiffness, options.model, amplitude.0; list items by index, "
+        "an override by its own dotted path: overrides.primary.mass), a query or path "
+        "parameter by its name (limit, cursor), or (root) for a rule across fields or a "
+        "body that is not JSON"))
     message: str = Field(description="The rule the value breaks and how to fix it")
 
 
@@ -42,7 +47,7 @@ class Problem(BaseModel):
     status: int = Field(description="HTTP status code")
     detail: str = Field(description="What went wrong in this request")
     errors: list[FieldProblem] | None = Field(
-        default=None, description="Invalid fields (422 only)"
+        default=None, description="Invalid fields (400 and 422 only)"
     )
 
 
@@ -80,6 +85,20 @@ def validation_errors(exc: RequestValidationError) -> list[tuple[str, str]]:
     return errors
 
 
+def _json_error(exc: RequestValidationError) -> str | None:
+    """``the body is not JSON: Expecting ',' delimiter at line 3, column 7`` when FastAPI
+    could not decode the body (it reports the character offset as the location)."""
+    for err in exc.errors():
+        if err.get("type") == "json_invalid":
+            position = err["loc"][-1] if isinstance(err["loc"][-1], int) else 0
+            document = exc.body if isinstance(exc.body, str) else ""
+            decoded = json.JSONDecodeError(err.get("ctx", {}).get("error", "invalid JSON"),
+                                           document, position)
+            return (f"the body is not JSON: {decoded.msg} at line {decoded.lineno}, "
+                    f"column {decoded.colno}")
+    return None
+
+
 def install(app: FastAPI) -> None:
     """Register the problem+json handlers on ``app``."""
 
@@ -91,6 +110,10 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(_: Request, exc: RequestValidationError) -> JSONResponse:
+        unparsable = _json_error(exc)
+        if unparsable is not None:
+            return problem_response(400, unparsable, title="Unparsable body",
+                                    errors=[("(root)", unparsable)])
         errors = validation_errors(exc)
         detail = "; ".join(f"{field}: {message}" for field, message in errors)
         return problem_response(422, detail, title="Invalid request", errors=errors)
@@ -170,7 +193,29 @@ class CatchAll:
             await response(scope, receive, send)
 
 
+RETRY_AFTER_HEADER = {"Retry-After": {
+    "description": "Seconds to wait before retrying", "schema": {"type": "integer"}}}
+DESCRIPTIONS = {
+    400: "The body is not JSON (detail names the line and column)",
+    401: "Missing or wrong bearer token (only when the server sets RAILDYN_API_TOKEN)",
+    413: "Body over RAILDYN_MAX_BODY_BYTES",
+    422: "A field breaks a rule (errors[] names each)",
+    500: "Unexpected error; detail carries an error id that is in the server log",
+    503: "Unavailable for now (database unreachable, no worker, or the pool of synchronous "
+         "computations full): retry after Retry-After seconds",
+}
+
+
 def responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
-    """OpenAPI ``responses`` entries for problem statuses (media type fixed in app.main)."""
-    return {status: {"model": Problem, "description": HTTPStatus(status).phrase}
+    """OpenAPI ``responses`` entries for problem statuses (media type fixed in
+    app.api.document); a 503 declares its Retry-After header."""
+    return {status: {"model": Problem,
+                     "description": DESCRIPTIONS.get(status, HTTPStatus(status).phrase),
+                     **({"headers": RETRY_AFTER_HEADER} if status == 503 else {})}
             for status in statuses}
+
+
+SERVER_ERRORS = responses(500)
+"""What any operation may answer (declared on every router)."""
+DATABASE_ERRORS = responses(500, 503)
+"""What any operation that reads or writes the database may answer."""

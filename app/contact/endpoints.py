@@ -20,7 +20,7 @@ from fastapi import APIRouter, Query, Request
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from app.api.compute import compute_pool
-from app.api.problems import responses
+from app.api.problems import SERVER_ERRORS, responses
 from app.api.quantities import BoundedQuantity
 from app.errors import InvalidInput, NotFound
 from solver.contact import library
@@ -39,7 +39,7 @@ from solver.contact.report import (
 )
 from solver.units import to_si
 
-router = APIRouter(prefix="/contact", tags=["contact"])
+router = APIRouter(prefix="/contact", tags=["contact"], responses=SERVER_ERRORS)
 GAUGE_RANGE = (1.40, 1.47)
 """Gauges (m) around standard gauge for which the built-in profiles are laid out."""
 MAX_PROFILE_CHARACTERS = 60_000

@@ -7,11 +7,11 @@ from typing import Any
 from fastapi import APIRouter
 from pydantic import BaseModel, Field
 
-from app.api.problems import responses
+from app.api.problems import SERVER_ERRORS, responses
 from app.errors import NotFound
 from solver import presets
 
-router = APIRouter(prefix="/presets", tags=["presets"])
+router = APIRouter(prefix="/presets", tags=["presets"], responses=SERVER_ERRORS)
 
 
 class PresetSummary(BaseModel):

@@ -8,7 +8,7 @@ from fastapi import APIRouter, Query, Response
 from fastapi.responses import StreamingResponse
 
 from app.api.deps import DatabaseDep, SettingsDep
-from app.api.problems import responses
+from app.api.problems import DATABASE_ERRORS, responses
 from app.errors import Conflict
 from app.plots.render import IMAGE_RESPONSE, MEDIA_TYPES, ImageFormat, render
 from app.plots.schemas import PlotLink
@@ -18,7 +18,7 @@ from app.studies import service
 from app.studies.schemas import StudyOut, StudyPage, StudyPlotList, StudyRequest
 from solver.studies import CURVE_FIELDS, TARGET_FIELD
 
-router = APIRouter(prefix="/studies", tags=["studies"])
+router = APIRouter(prefix="/studies", tags=["studies"], responses=DATABASE_ERRORS)
 CURSOR_PATTERN = "^st_[0-9a-f]{22}$"
 """Cursors are study ids (see app.db.tables.new_id)."""
 

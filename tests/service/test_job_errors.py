@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
+from typing import get_args
 
 import pytest
 
 from app.analyses import service, tasks
-from app.analyses.schemas import StabilityRequest
+from app.analyses.schemas import JobErrorType, StabilityRequest
 from app.db.engine import Database
 from app.db.migrations import upgrade
 from app.queue import jobs
@@ -43,3 +45,17 @@ def test_a_spec_the_nonlinear_model_refuses_is_invalid_spec(db, monkeypatch):
     assert failure.value.as_error() == {
         "type": "invalid_spec", "message": "wheel_rail.flange_clearance: must be positive",
         "errors": [{"field": "wheel_rail.flange_clearance", "message": "must be positive"}]}
+
+
+EMITTED = re.compile(r'PermanentJobError\(\s*"(\w+)"|"type":\s*"(\w+)"|"(internal|solver_error)"')
+
+
+def test_job_error_type_declares_exactly_the_types_workers_write():
+    """Every literal error type in the worker-side sources, against the schema's Literal."""
+    root = Path(__file__).resolve().parents[2] / "app"
+    sources = [root / "analyses" / "tasks.py", root / "studies" / "tasks.py",
+               root / "queue" / "worker.py", root / "queue" / "jobs.py"]
+    written = {name for source in sources
+               for match in EMITTED.finditer(source.read_text())
+               for name in match.groups() if name}
+    assert written == set(get_args(JobErrorType))

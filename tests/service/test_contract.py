@@ -1,0 +1,71 @@
+"""The OpenAPI contract integrators generate clients from (issue 28): every error an
+operation can answer is declared, bodies that are not JSON are a 400, field paths follow one
+convention."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+
+from app.main import create_app
+from app.settings import Settings
+
+DOCUMENT = json.loads((Path(__file__).resolve().parents[2] / "openapi" / "openapi.json")
+                      .read_text(encoding="utf-8"))
+DATABASE_PATHS = ("/analyses", "/studies", "/ready", "/metrics")
+OPERATIONS = [(path, method, operation) for path, item in DOCUMENT["paths"].items()
+              for method, operation in item.items()]
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory):  # type: ignore[no-untyped-def]
+    database = tmp_path_factory.mktemp("contract") / "raildyn.db"
+    with TestClient(create_app(Settings(database_url=f"sqlite:///{database}"))) as client:
+        yield client
+
+
+@pytest.mark.parametrize("path, method, operation", OPERATIONS,
+                         ids=[f"{m} {p}" for p, m, _ in OPERATIONS])
+def test_every_operation_declares_its_server_errors(path, method, operation):
+    responses = operation["responses"]
+    assert "application/problem+json" in responses["500"]["content"]
+    if path.startswith(DATABASE_PATHS) or path.startswith("/contact"):
+        assert "Retry-After" in responses["503"]["headers"]
+    if "requestBody" in operation:
+        assert {"400", "413", "422"} <= set(responses)
+
+
+def test_metrics_is_declared_as_text_only():
+    assert list(DOCUMENT["paths"]["/metrics"]["get"]["responses"]["200"]["content"]) == [
+        "text/plain"]
+
+
+def test_a_body_that_is_not_json_is_a_400_naming_line_and_column(client):
+    response = client.post("/analyses/stability", content=b'{"preset": "mit-ssr-new",\n'
+                                                          b' "options": }',
+                           headers={"Content-Type": "application/json"})
+    assert response.status_code == 400
+    problem = response.json()
+    assert "line 2, column 13" in problem["detail"], problem
+    assert [e["field"] for e in problem["errors"]] == ["(root)"]
+
+
+@pytest.mark.parametrize("method, path, body, field", [
+    ("post", "/analyses/stability", {"preset": "no-such"}, "preset"),
+    ("post", "/analyses/stability", {"preset": "mit-ssr-new", "options": {"n_speeds": 1}},
+     "options.n_speeds"),
+    ("post", "/studies", {"kind": "stability", "base": {"preset": "no-such"},
+                          "axes": [{"field": "wheel_rail.conicity", "values": [0.1]}]},
+     "base.preset"),
+    ("post", "/contact", {"wheel": "s1002", "rail": "uic60", "amplitude": ["3 mm", "0 mm"]},
+     "amplitude.1"),
+    ("get", "/analyses?stauts=queued", None, "stauts"),
+    ("get", "/analyses?limit=0", None, "limit"),
+])
+def test_field_paths_are_dotted_paths_from_the_body_root(client, method, path, body, field):
+    response = client.request(method, path, json=body)
+    assert response.status_code == 422
+    assert [e["field"] for e in response.json()["errors"]] == [field]
