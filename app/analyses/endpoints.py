@@ -8,8 +8,10 @@ from fastapi import APIRouter, Path, Query, Response
 
 from app.analyses import service
 from app.analyses.schemas import (
+    AnalysisKind,
     AnalysisOut,
     AnalysisPage,
+    AnalysisPlotName,
     CurvingRequest,
     PlotList,
     StabilityRequest,
@@ -55,8 +57,8 @@ def submit_curving(body: CurvingRequest, response: Response, db: DatabaseDep,
 def list_analyses(
     db: DatabaseDep,
     status: Annotated[Status | None, Query(description="Only analyses in this state")] = None,
-    kind: Annotated[str | None, Query(description="Only this kind: stability or curving",
-                                      pattern="^(stability|curving)$")] = None,
+    kind: Annotated[AnalysisKind | None, Query(
+        description="Only this kind: stability or curving")] = None,
     limit: Annotated[int, Query(ge=1, le=200, description="Page size (count)")] = 50,
     cursor: Annotated[str | None, Query(description="next_cursor of the previous page",
                                         pattern=CURSOR_PATTERN)] = None,
@@ -98,8 +100,9 @@ def list_analysis_plots(analysis_id: str, db: DatabaseDep) -> PlotList:
 )
 def get_analysis_plot(
     analysis_id: str,
-    name: Annotated[str, Path(pattern="^[a-z][a-z-]{0,39}$",
-                              description="A name listed by GET /analyses/{id}/plots")],
+    name: Annotated[AnalysisPlotName, Path(
+        description="A name listed by GET /analyses/{id}/plots (each result type has its "
+                    "own: LinearPlotName, NonlinearPlotName, CurvingPlotName)")],
     image_format: ImageFormat, db: DatabaseDep,
     units: Annotated[UnitSystem, Query(description="si or imperial")] = "si",
 ) -> Response:

@@ -19,18 +19,34 @@ from solver.stability.options import LinearOptions
 from solver.stability.result import StabilityResult
 
 Status = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+AnalysisKind = Literal["stability", "curving"]
+ResultType = Literal["stability.linear", "stability.nonlinear", "curving"]
+LinearPlotName = Literal["root-locus", "damping", "mode-shape"]
+NonlinearPlotName = Literal["bifurcation"]
+CurvingPlotName = Literal["positions", "work"]
+AnalysisPlotName = Literal[LinearPlotName, NonlinearPlotName, CurvingPlotName]
+"""The plot names of each result type (app.plots.analysis.PLOTS draws them)."""
 
 AnalysisResult = Annotated[
     StabilityResult | NonlinearCriticalSpeed | CurvingResult, Field(discriminator="type")]
 """Every analysis result, told apart by its ``type``: stability.linear, stability.nonlinear,
 curving."""
-AnalysisOptions = LinearOptions | NonlinearOptions | CurveCondition
-"""The options an analysis ran with, every default filled in."""
+AnalysisOptions = Annotated[LinearOptions | NonlinearOptions | CurveCondition,
+                            Field(discriminator="kind")]
+"""The options an analysis ran with, every default filled in, told apart by their ``kind``:
+stability.linear, stability.nonlinear, curving."""
+
+
+def options_kind(kind: str, options: dict[str, Any]) -> str:
+    """The ``kind`` tag of stored options (rows written before the tag existed lack it)."""
+    if kind == "curving":
+        return "curving"
+    return "stability.nonlinear" if options.get("method") == "nonlinear" else "stability.linear"
 
 
 FLAT_OPTIONS = {
     "stability": {"model", "truck", "speed_min", "speed_max", "n_speeds", "method"},
-    "curving": set(CurveCondition.model_fields) | {"curve_radius"},
+    "curving": set(CurveCondition.model_fields) - {"kind"} | {"curve_radius"},
 }
 """Option fields that requests before issue 13 gave beside the vehicle (deprecated)."""
 
@@ -100,7 +116,7 @@ class AnalysisOut(BaseModel):
     """An analysis, its status and timings, and its result or error."""
 
     id: str = Field(description="Analysis id")
-    kind: Literal["stability", "curving"] = Field(description="Analysis kind")
+    kind: AnalysisKind = Field(description="Analysis kind")
     status: Status = Field(description="Queue state of the analysis")
     preset: str | None = Field(description="Preset the spec came from, if any")
     options: AnalysisOptions = Field(
@@ -119,7 +135,7 @@ class AnalysisOut(BaseModel):
 class PlotList(BaseModel):
     """The plots that exist for an analysis's result (none before it succeeds)."""
 
-    result_type: str | None = Field(description="Type of the result; null without one")
+    result_type: ResultType | None = Field(description="Type of the result; null without one")
     plots: list[PlotLink] = Field(description="Plots of that result type")
 
 
@@ -143,12 +159,12 @@ class AnalysisSummary(BaseModel):
     at GET /analyses/{id}."""
 
     id: str = Field(description="Analysis id")
-    kind: Literal["stability", "curving"] = Field(description="Analysis kind")
+    kind: AnalysisKind = Field(description="Analysis kind")
     status: Status = Field(description="Queue state of the analysis")
     preset: str | None = Field(description="Preset the spec came from, if any")
     created_at: datetime = Field(description="Submission time, UTC")
     finished_at: datetime | None = Field(description="End time, UTC")
-    result_type: str | None = Field(
+    result_type: ResultType | None = Field(
         description="Type of the result (stability.linear, stability.nonlinear, curving); "
                     "null until it succeeds")
     headline: Headline | None = Field(description="Headline numbers; null until it succeeds")

@@ -15,6 +15,7 @@ from app.analyses.schemas import (
     CurvingRequest,
     Headline,
     StabilityRequest,
+    options_kind,
 )
 from app.db.engine import Database
 from app.db.tables import Analysis, Job, new_id
@@ -113,7 +114,8 @@ def to_out(analysis: Analysis) -> AnalysisOut:
     job = analysis.job
     return AnalysisOut.model_validate({
         "id": analysis.id, "kind": analysis.kind, "status": job.state,
-        "preset": analysis.preset, "options": analysis.options,
+        "preset": analysis.preset,
+        "options": {"kind": options_kind(analysis.kind, analysis.options), **analysis.options},
         "created_at": _time(analysis.created_at), "started_at": _time(job.started_at),
         "finished_at": _time(job.finished_at), "attempts": job.attempt,
         "cancel_requested": job.cancel_requested,

@@ -12,7 +12,12 @@ from app.db.engine import Database
 from app.errors import InvalidInput, Unauthorized
 from app.settings import Settings
 
-_bearer = HTTPBearer(auto_error=False, description="RAILDYN_API_TOKEN, when the server sets it")
+_bearer = HTTPBearer(
+    auto_error=False, scheme_name="bearer",
+    description="The value of RAILDYN_API_TOKEN. Needed only when the server sets that "
+                "setting (every endpoint but /health, the documentation pages and "
+                "/openapi.json then answer 401 without it); a server without it takes "
+                "requests with or without the header")
 
 
 def _database(request: Request) -> Database:

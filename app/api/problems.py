@@ -47,8 +47,8 @@ class Problem(BaseModel):
     status: int = Field(description="HTTP status code")
     detail: str = Field(description="What went wrong in this request")
     errors: list[FieldProblem] | None = Field(
-        default=None, description="Invalid fields (400 and 422 only)"
-    )
+        default=None, exclude_if=lambda errors: errors is None,
+        description="Invalid fields (400 and 422 only; absent otherwise)")
 
 
 def problem_response(status: int, detail: str, *, title: str | None = None,
@@ -60,7 +60,7 @@ def problem_response(status: int, detail: str, *, title: str | None = None,
         status=status, detail=detail,
         errors=None if errors is None else [FieldProblem(field=f, message=m) for f, m in errors],
     )
-    return JSONResponse(body.model_dump(exclude_none=True), status_code=status,
+    return JSONResponse(body.model_dump(), status_code=status,
                         media_type=MEDIA_TYPE, headers=headers)
 
 

@@ -13,6 +13,8 @@ from app.vehicles import Override, VehicleInput
 from solver.studies import StudyOptions, check
 
 StudyKind = Literal["stability", "curving", "tradeoff", "target"]
+Combine = Literal["grid", "zip"]
+"""grid: every combination of the axes' values; zip: the i-th values together."""
 
 
 class Axis(BaseModel):
@@ -55,7 +57,7 @@ class StudyRequest(BaseModel):
         "target: solve one field for the target critical_speed of each point"))
     base: VehicleInput = Field(description="Base vehicle: a preset (+ overrides) or a spec")
     axes: list[Axis] = Field(min_length=1, max_length=8, description="Varied fields (1 to 8)")
-    combine: Literal["grid", "zip"] = Field(
+    combine: Combine = Field(
         default="grid", description="grid: every combination; zip: i-th values together"
     )
     options: StudyOptions = Field(default_factory=StudyOptions,
@@ -167,7 +169,7 @@ class StudyOut(BaseModel):
     status: Status = Field(description="queued, running, succeeded (all points), failed (some "
                                        "chunk failed) or cancelled")
     created_at: datetime = Field(description="Submission time, UTC")
-    combine: Literal["grid", "zip"] = Field(description="How the axes combine")
+    combine: Combine = Field(description="How the axes combine")
     axes: list[ResolvedAxis] = Field(description="Axes in SI")
     options: StudyOptions = Field(description="Options applied at every point, defaults "
                                               "filled in, solve_for's bracket in SI")
@@ -184,7 +186,7 @@ class StudySummary(BaseModel):
     kind: StudyKind = Field(description="Analysis run at each point")
     status: Status = Field(description="queued, running, succeeded, failed or cancelled")
     created_at: datetime = Field(description="Submission time, UTC")
-    combine: Literal["grid", "zip"] = Field(description="How the axes combine")
+    combine: Combine = Field(description="How the axes combine")
     fields: list[str] = Field(description="Varied fields, one per axis")
     progress: Progress = Field(description="Points done, failed and total")
 

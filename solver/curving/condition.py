@@ -3,7 +3,7 @@ App. F and H): one definition used by the CLI, the service, its workers and the 
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
@@ -51,6 +51,8 @@ class CurveCondition(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
+    kind: Literal["curving"] = Field(
+        default="curving", description="Tag of the options type (always sent back)")
     degree_of_curve: float | None = Field(
         default=None, gt=0, lt=180, description="Degree of curve D = 2·asin(50 ft / R), deg")
     radius: Quantity("m") | None = Field(  # type: ignore[valid-type]
@@ -97,5 +99,5 @@ class CurveCondition(BaseModel):
 
     def arguments(self) -> dict[str, Any]:
         """Keyword arguments of :func:`solver.curving.analyze`."""
-        return {**self.model_dump(exclude={"misalignment"}),
+        return {**self.model_dump(exclude={"kind", "misalignment"}),
                 "misalignment": self.misalignment.as_tuple()}

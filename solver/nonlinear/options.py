@@ -16,6 +16,9 @@ class NonlinearOptions(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
+    kind: Literal["stability.nonlinear"] = Field(
+        default="stability.nonlinear",
+        description="Tag of the options type (always sent back)")
     method: Literal["nonlinear"] = Field(
         description="nonlinear: the freight wagon's nonlinear critical speed "
                     "(three-piece-freight specs only; see nonlinear_method)")
@@ -45,7 +48,7 @@ class NonlinearOptions(BaseModel):
     def arguments(self) -> dict[str, Any]:
         """Keyword arguments of :func:`solver.nonlinear.critical_speed`."""
         return {"method": self.nonlinear_method,
-                **self.model_dump(exclude={"method", "nonlinear_method"})}
+                **self.model_dump(exclude={"kind", "method", "nonlinear_method"})}
 
 
 Options = NonlinearOptions

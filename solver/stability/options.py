@@ -22,6 +22,8 @@ class LinearOptions(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
+    kind: Literal["stability.linear"] = Field(
+        default="stability.linear", description="Tag of the options type (always sent back)")
     method: Literal["linear"] = Field(
         default="linear", description="linear: eigenvalues vs speed (App. C-E)")
     model: ModelName | None = Field(

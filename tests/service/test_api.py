@@ -111,7 +111,8 @@ def test_stability_analysis_shape(live_server):
     body = response.json()
     assert response.headers["location"] == f"/analyses/{body['id']}"
     assert body["status"] == "queued" and body["options"] == {
-        "method": "linear", "model": "truck6", "truck": "front", "speed_min": 0.5,
+        "kind": "stability.linear", "method": "linear", "model": "truck6", "truck": "front",
+        "speed_min": 0.5,
         "speed_max": pytest.approx(89.408), "n_speeds": 61}  # defaults stored: what runs
     done = wait_until(lambda: (b := live_server.client.get(response.headers["location"]).json())
                       ["status"] == "succeeded" and b, 60, "the analysis")
