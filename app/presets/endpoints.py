@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from fastapi import APIRouter
 from pydantic import BaseModel, Field
 
 from app.api.problems import SERVER_ERRORS, responses
 from app.errors import NotFound
+from app.vehicles import VehicleFamily, as_vehicle
 from solver import presets
 
 router = APIRouter(prefix="/presets", tags=["presets"], responses=SERVER_ERRORS)
@@ -24,7 +23,8 @@ class PresetSummary(BaseModel):
 class PresetOut(PresetSummary):
     """A preset with its full spec."""
 
-    spec: dict[str, Any] = Field(description="The vehicle spec, SI units (see VehicleSpec)")
+    spec: VehicleFamily = Field(description="The vehicle spec, SI units, of its family "
+                                            "(told apart by kind)")
 
 
 @router.get("", responses=responses(401, 422))
@@ -40,4 +40,4 @@ def get_preset(name: str) -> PresetOut:
         preset = presets.get(name)
     except presets.UnknownPresetError:
         raise NotFound("preset", name) from None
-    return PresetOut(name=name, source=preset.source, spec=preset.spec().model_dump())
+    return PresetOut(name=name, source=preset.source, spec=as_vehicle(preset.spec()))

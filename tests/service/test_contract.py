@@ -69,3 +69,29 @@ def test_field_paths_are_dotted_paths_from_the_body_root(client, method, path, b
     response = client.request(method, path, json=body)
     assert response.status_code == 422
     assert [e["field"] for e in response.json()["errors"]] == [field]
+
+
+def _conforms(instance: object, component: str) -> None:
+    import jsonschema_rs  # schemathesis's validator
+
+    root = {"$ref": f"#/components/schemas/{component}", "components": DOCUMENT["components"]}
+    jsonschema_rs.Draft202012Validator(root).validate(instance)
+
+
+def test_every_preset_is_sent_as_its_typed_family_spec(client):
+    """PresetOut.spec is the vehicle union (by kind), every field required and present."""
+    names = [p["name"] for p in client.get("/presets").json()]
+    for name in names:
+        preset = client.get(f"/presets/{name}").json()
+        _conforms(preset, "PresetOut")
+        assert preset["spec"]["kind"] in DOCUMENT["components"]["schemas"]["PresetOut"][
+            "properties"]["spec"]["discriminator"]["mapping"]
+
+
+def test_request_schemas_leave_defaults_optional_and_responses_require_them():
+    schemas = DOCUMENT["components"]["schemas"]
+    assert "required" not in schemas["LinearOptions"]
+    assert set(schemas["LinearOptionsOut"]["required"]) == set(
+        schemas["LinearOptionsOut"]["properties"])
+    assert schemas["Problem"]["required"] == ["type", "title", "status", "detail"]
+    assert not [name for name in schemas if "-" in name or "Type0" in name]
