@@ -3,7 +3,7 @@ VENV   ?= .venv
 PYTHON ?= python3
 PY     := $(VENV)/bin/python
 
-.PHONY: setup serve lint test test-fast bench
+.PHONY: setup serve lint test test-fast bench typescript
 
 setup: $(VENV)/.installed
 
@@ -24,8 +24,17 @@ lint: setup
 
 # Both use every core (pytest-xdist); --dist loadfile keeps a test file on one worker, so the
 # module-scoped live servers start once per file.
-test: setup lint
+test: setup lint typescript
 	$(PY) -m pytest -q -n auto --dist loadfile --durations=15
+
+# The TypeScript contract check's tools (tests/service/test_typescript.py), pinned by
+# tests/typescript/package-lock.json; without npm the check skips (it fails under CI=true).
+TS_TOOLS := tests/typescript/node_modules/.package-lock.json
+typescript:
+	@if command -v npm >/dev/null; then $(MAKE) --no-print-directory $(TS_TOOLS); fi
+
+$(TS_TOOLS): tests/typescript/package-lock.json
+	cd tests/typescript && npm ci --no-audit --no-fund
 
 # The unmarked tests only (no slow, no postgres): the quick loop while editing.
 test-fast: setup
