@@ -64,13 +64,19 @@ def problem_response(status: int, detail: str, *, title: str | None = None,
                         media_type=MEDIA_TYPE, headers=headers)
 
 
+UNION_TAGS = {"spec": FAMILY_TAGS, "geometry": frozenset({"profiles", "table"})}
+"""Field -> the tags of its discriminated union, which pydantic puts in the location after
+the field (``spec.locomotive.primary``) and the field path leaves out."""
+
+
 def _field_path(loc: tuple[Any, ...]) -> str:
     """``("body", "spec", "locomotive", "primary", "mass")`` -> ``spec.primary.mass``: union
-    branch tags such as ``function-before[...]`` and the vehicle family's tag after
-    ``spec`` are dropped; the body as a whole is ``(root)``."""
+    branch tags such as ``function-before[...]``, the vehicle family's tag after ``spec``
+    and the geometry source after ``geometry`` are dropped; the body as a whole is
+    ``(root)``."""
     parts = [str(p) for p in loc[1:] if not (isinstance(p, str) and "[" in p)]
     kept = [p for i, p in enumerate(parts)
-            if not (i > 0 and parts[i - 1] == "spec" and p in FAMILY_TAGS)]
+            if not (i > 0 and p in UNION_TAGS.get(parts[i - 1], ()))]
     return ".".join(kept) or "(root)"
 
 

@@ -95,3 +95,12 @@ def test_request_schemas_leave_defaults_optional_and_responses_require_them():
         schemas["LinearOptionsOut"]["properties"])
     assert schemas["Problem"]["required"] == ["type", "title", "status", "detail"]
     assert not [name for name in schemas if "-" in name or "Type0" in name]
+
+
+def test_a_geometry_error_path_leaves_out_the_source_tag(client):
+    spec = client.get("/presets/mit-conventional-new").json()["spec"]
+    spec["wheel_rail"] |= {"geometry": {"source": "table", "builtin": "nope"},
+                           "wheel_profile": None, "rail_profile": None}
+    response = client.post("/analyses/stability", json={"spec": spec})
+    assert response.status_code == 422
+    assert [e["field"] for e in response.json()["errors"]] == ["spec.wheel_rail.geometry"]
