@@ -9,6 +9,7 @@ only: a generated client can check numbers, and the server checks strings once c
 
 from __future__ import annotations
 
+import re
 from typing import Annotated, Any
 
 from pydantic import AfterValidator, BeforeValidator, WithJsonSchema
@@ -36,11 +37,20 @@ def BoundedQuantity(si_unit: str, *, minimum: float | None = None,
         if value is not None}
     return Annotated[
         float,
-        BeforeValidator(lambda v: to_si(v, si_unit)),
+        BeforeValidator(lambda v: to_si(_plain_number(v), si_unit)),
         AfterValidator(in_range),
         WithJsonSchema({"anyOf": [{"type": "number"}, {"type": "string"}], **bounds,
                         "x-unit": si_unit}),
     ]
+
+
+PLAIN_NUMBER = re.compile(r"\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d{1,4})?\s*", re.ASCII)
+"""A number without a unit, as a query string carries one (``?amplitude=0.003``)."""
+
+
+def _plain_number(value: Any) -> Any:
+    """A string that is only a number means that number in SI, as a JSON number does."""
+    return float(value) if isinstance(value, str) and PLAIN_NUMBER.fullmatch(value) else value
 
 
 def _range(unit: str, minimum: float | None, exclusive_minimum: float | None,

@@ -172,8 +172,10 @@ class ContactRequest(BaseModel):
 async def get_contact(
     wheel: str, rail: str, request: Request,
     amplitude: Annotated[list[Amplitude] | None, Query(
-        description="Wheelset amplitudes for the equivalent conicity, with units (\"3 mm\"); "
-                    "repeat the parameter for several (default 1-6 mm)")] = None,
+        description="Wheelset amplitudes for the equivalent conicity, m or with units "
+                    "(\"3 mm\"); repeat the parameter for several (default 1-6 mm). Each "
+                    "must also fit in the pair's contact table (its largest_amplitude, "
+                    "about 6-12 mm), else 422 naming the range")] = None,
     gauge: Annotated[Gauge, Query(description="Track gauge, with units")] = STANDARD_GAUGE,
 ) -> ContactReport:
     """Contact report of the built-in pair WHEEL/RAIL (e.g. s1002/uic60, aar-1-20-new/worn-rail)."""

@@ -104,3 +104,15 @@ def test_a_geometry_error_path_leaves_out_the_source_tag(client):
     response = client.post("/analyses/stability", json={"spec": spec})
     assert response.status_code == 422
     assert [e["field"] for e in response.json()["errors"]] == ["spec.wheel_rail.geometry"]
+
+
+def test_plot_name_enums_are_the_plots_each_result_type_draws():
+    from typing import get_args
+
+    from app.analyses.schemas import CurvingPlotName, LinearPlotName, NonlinearPlotName
+    from app.plots.analysis import PLOTS
+
+    assert {result_type: tuple(plots) for result_type, plots in PLOTS.items()} == {
+        "stability.linear": get_args(LinearPlotName),
+        "stability.nonlinear": get_args(NonlinearPlotName),
+        "curving": get_args(CurvingPlotName)}

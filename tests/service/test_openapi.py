@@ -46,35 +46,65 @@ def api_url(tmp_path_factory):  # type: ignore[no-untyped-def]
     from tests.service.harness import Server
 
     directory = tmp_path_factory.mktemp("schemathesis")
+    # no workers: submissions are stored and queued but never run, so every operation can
+    # take its examples at the cost of validation and a database write (/ready answers its
+    # declared 503)
     server = Server(f"sqlite:///{directory / 'raildyn.db'}", directory / "serve.log",
-                    workers=1, env={"RAILDYN_MAX_STUDY_POINTS": "100", "RAILDYN_API_TOKEN": TOKEN,
-                                    # /ready must not flap to 503 on a loaded machine
-                                    "RAILDYN_LEASE_SECONDS": "30"})
+                    workers=0, env={"RAILDYN_MAX_STUDY_POINTS": "100", "RAILDYN_API_TOKEN": TOKEN})
     yield server.url
     server.stop()
 
 
-@pytest.mark.slow
-@pytest.mark.timeout(300)
-@schema.parametrize()
-@settings(max_examples=int(os.environ.get("RAILDYN_SCHEMATHESIS_EXAMPLES", "15")), deadline=None,
-          derandomize=os.environ.get("RAILDYN_SCHEMATHESIS_RANDOM") is None,
-          suppress_health_check=list(HealthCheck))
-def test_api_conforms_to_the_checked_in_schema(case, api_url):
+SUBMISSIONS = "^/(analyses/(stability|curving)|studies)$"
+"""The operations that enqueue work (an analysis, a study's chunks)."""
+EXAMPLES = int(os.environ.get("RAILDYN_SCHEMATHESIS_EXAMPLES", "150"))
+SUBMISSION_EXAMPLES = int(os.environ.get("RAILDYN_SCHEMATHESIS_SUBMISSION_EXAMPLES", "15"))
+"""Examples per operation: 150 for every operation but the submissions, which take 15 in
+the default run (a queued job per example, and their bodies are the slowest to generate:
+the 22 operations at 150 took over 10 minutes on the shared 2-core machine);
+RAILDYN_SCHEMATHESIS_SUBMISSION_EXAMPLES=150 runs them at the full count."""
+RANDOM = os.environ.get("RAILDYN_SCHEMATHESIS_RANDOM") is not None
+
+
+def _conforms(case, api_url):  # type: ignore[no-untyped-def]
     """No 5xx, status codes, content types and bodies as documented.
 
     Derandomized so CI sees the same examples every run; RAILDYN_SCHEMATHESIS_RANDOM=1 and
     RAILDYN_SCHEMATHESIS_EXAMPLES=N explore further (as done before each commit of the API).
 
     Submissions may rightly answer 422 to schema-valid bodies (an unknown preset name, an
-    override path that does not exist, a study over the point limit), so the check that
-    schema-valid data is accepted is left out for them. A body over RAILDYN_MAX_BODY_BYTES is
+    override path that does not exist, a study over the point limit: the cross-field rules
+    each schema's description lists), and so may GET /contact's unit strings (a JSON schema
+    cannot state pint's grammar), so the check that schema-valid data is accepted is left
+    out for them. The server runs no worker, so /ready answers its declared 503 (checked
+    against its declaration like any response). A body over RAILDYN_MAX_BODY_BYTES is
     answered 413 before it is validated, which rejects invalid data as well as a 422 would.
     """
-    semantic = case.method == "POST" and not case.path.endswith("/cancel")
+    semantic = ((case.method == "POST" and not case.path.endswith("/cancel"))
+                or case.path == "/contact/{wheel}/{rail}")  # unit strings: pint's grammar
     excluded = [schemathesis.checks.positive_data_acceptance] if semantic else []
+    if case.path == "/ready":  # no worker on purpose: its declared 503 is the answer
+        excluded.append(schemathesis.checks.not_a_server_error)
     headers = {"Authorization": f"Bearer {TOKEN}"}
     response = case.call(base_url=api_url, headers=headers)
     if response.status_code == 413:  # the body limit is a rejection too (not in the list)
         excluded.append(schemathesis.checks.negative_data_rejection)
     case.validate_response(response, excluded_checks=excluded, headers=headers)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+@schema.exclude(method="POST", path_regex=SUBMISSIONS).parametrize()
+@settings(max_examples=EXAMPLES, deadline=None, derandomize=not RANDOM,
+          suppress_health_check=list(HealthCheck))
+def test_api_conforms_to_the_checked_in_schema(case, api_url):
+    _conforms(case, api_url)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+@schema.include(method="POST", path_regex=SUBMISSIONS).parametrize()
+@settings(max_examples=SUBMISSION_EXAMPLES, deadline=None, derandomize=not RANDOM,
+          suppress_health_check=list(HealthCheck))
+def test_submissions_conform_to_the_checked_in_schema(case, api_url):
+    _conforms(case, api_url)
