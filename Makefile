@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 PORT   ?= 8000
 PIPLOG := $(VENV)/pip.log
 
-.PHONY: setup warmup serve lint test test-fast bench clean
+.PHONY: setup warmup serve lint test test-fast bench clean typescript
 
 setup: $(VENV)/.installed
 
@@ -43,12 +43,21 @@ lint: $(VENV)/.test-installed
 # (else both pytest workers compile the same kernels at once). pytest-xdist on every core;
 # --dist loadfile keeps a test file on one worker, so the module-scoped live servers start
 # once per file.
-test: $(VENV)/.test-installed
+test: $(VENV)/.test-installed typescript
 	@$(PY) -m solver.warmup > $(VENV)/warmup.log 2>&1 & warm=$$!; \
 	$(MAKE) --no-print-directory lint; lint=$$?; \
 	wait $$warm || { cat $(VENV)/warmup.log; exit 1; }; \
 	tail -n 1 $(VENV)/warmup.log; test $$lint -eq 0
 	$(PY) -m pytest -q -n auto --dist loadfile --durations=15
+
+# The TypeScript contract check's tools (tests/service/test_typescript.py), pinned by
+# tests/typescript/package-lock.json; without npm the check skips (it fails under CI=true).
+TS_TOOLS := tests/typescript/node_modules/.package-lock.json
+typescript:
+	@if command -v npm >/dev/null; then $(MAKE) --no-print-directory $(TS_TOOLS); fi
+
+$(TS_TOOLS): tests/typescript/package-lock.json
+	cd tests/typescript && npm ci --no-audit --no-fund
 
 # The unmarked tests only (no slow, no postgres): the quick loop while editing.
 test-fast: $(VENV)/.test-installed

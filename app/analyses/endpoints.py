@@ -8,15 +8,17 @@ from fastapi import APIRouter, Path, Query, Response
 
 from app.analyses import service
 from app.analyses.schemas import (
+    AnalysisKind,
     AnalysisOut,
     AnalysisPage,
+    AnalysisPlotName,
     CurvingRequest,
     PlotList,
     StabilityRequest,
     Status,
 )
 from app.api.deps import DatabaseDep, SettingsDep
-from app.api.problems import responses
+from app.api.problems import DATABASE_ERRORS, responses
 from app.deprecation import FlatFormRequest, mark_deprecated
 from app.errors import Conflict, NotFound
 from app.plots.analysis import analysis_plots
@@ -24,7 +26,7 @@ from app.plots.render import IMAGE_RESPONSE, MEDIA_TYPES, ImageFormat, render
 from app.plots.schemas import PlotLink
 from app.plots.units import UnitSystem
 
-router = APIRouter(prefix="/analyses", tags=["analyses"])
+router = APIRouter(prefix="/analyses", tags=["analyses"], responses=DATABASE_ERRORS)
 SUBMIT = {202: {"description": "Accepted: poll the Location", "headers": {
     "Location": {"description": "Path of the new analysis (GET it for status and result)",
                  "schema": {"type": "string"}}}}, **responses(400, 401, 413, 422)}
@@ -57,8 +59,8 @@ def submit_curving(body: CurvingRequest, response: Response, db: DatabaseDep,
 def list_analyses(
     db: DatabaseDep,
     status: Annotated[Status | None, Query(description="Only analyses in this state")] = None,
-    kind: Annotated[str | None, Query(description="Only this kind: stability or curving",
-                                      pattern="^(stability|curving)$")] = None,
+    kind: Annotated[AnalysisKind | None, Query(
+        description="Only this kind: stability or curving")] = None,
     limit: Annotated[int, Query(ge=1, le=200, description="Page size (count)")] = 50,
     cursor: Annotated[str | None, Query(description="next_cursor of the previous page",
                                         pattern=CURSOR_PATTERN)] = None,
@@ -100,8 +102,9 @@ def list_analysis_plots(analysis_id: str, db: DatabaseDep) -> PlotList:
 )
 def get_analysis_plot(
     analysis_id: str,
-    name: Annotated[str, Path(pattern="^[a-z][a-z-]{0,39}$",
-                              description="A name listed by GET /analyses/{id}/plots")],
+    name: Annotated[AnalysisPlotName, Path(
+        description="A name listed by GET /analyses/{id}/plots (each result type has its "
+                    "own: LinearPlotName, NonlinearPlotName, CurvingPlotName)")],
     image_format: ImageFormat, db: DatabaseDep,
     units: Annotated[UnitSystem, Query(description="si or imperial")] = "si",
 ) -> Response:

@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, Field
 
+from app.api.problems import FieldProblem
 from app.deprecation import FlatFormRequest
 from app.plots.schemas import PlotLink
 from app.vehicles import VehicleInput
@@ -19,18 +20,34 @@ from solver.stability.options import LinearOptions
 from solver.stability.result import StabilityResult
 
 Status = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+AnalysisKind = Literal["stability", "curving"]
+ResultType = Literal["stability.linear", "stability.nonlinear", "curving"]
+LinearPlotName = Literal["root-locus", "damping", "mode-shape"]
+NonlinearPlotName = Literal["bifurcation"]
+CurvingPlotName = Literal["positions", "work"]
+AnalysisPlotName = Literal[LinearPlotName, NonlinearPlotName, CurvingPlotName]
+"""The plot names of each result type (app.plots.analysis.PLOTS draws them)."""
 
 AnalysisResult = Annotated[
     StabilityResult | NonlinearCriticalSpeed | CurvingResult, Field(discriminator="type")]
 """Every analysis result, told apart by its ``type``: stability.linear, stability.nonlinear,
 curving."""
-AnalysisOptions = LinearOptions | NonlinearOptions | CurveCondition
-"""The options an analysis ran with, every default filled in."""
+AnalysisOptions = Annotated[LinearOptions | NonlinearOptions | CurveCondition,
+                            Field(discriminator="kind")]
+"""The options an analysis ran with, every default filled in, told apart by their ``kind``:
+stability.linear, stability.nonlinear, curving."""
+
+
+def options_kind(kind: str, options: dict[str, Any]) -> str:
+    """The ``kind`` tag of stored options (rows written before the tag existed lack it)."""
+    if kind == "curving":
+        return "curving"
+    return "stability.nonlinear" if options.get("method") == "nonlinear" else "stability.linear"
 
 
 FLAT_OPTIONS = {
     "stability": {"model", "truck", "speed_min", "speed_max", "n_speeds", "method"},
-    "curving": set(CurveCondition.model_fields) | {"curve_radius"},
+    "curving": set(CurveCondition.model_fields) - {"kind"} | {"curve_radius"},
 }
 """Option fields that requests before issue 13 gave beside the vehicle (deprecated)."""
 
@@ -72,22 +89,33 @@ class CurvingRequest(VehicleInput, FlatFormRequest):
         return nest_flat_options("curving", body)
 
 
+JobErrorType = Literal["invalid_spec", "invalid_options", "no_equilibrium", "solver_error",
+                       "timeout", "worker_died", "internal", "unknown_kind", "missing"]
+"""Every ``error.type`` a worker writes (app/analyses/tasks.py, app/studies/tasks.py,
+app/queue/worker.py, app/queue/jobs.py; tests/service/test_job_errors.py keeps them equal)."""
+
+
 class JobError(BaseModel):
     """Why an analysis failed."""
 
-    type: str = Field(description="Kind of failure: invalid_spec, invalid_options, "
-                                  "no_equilibrium, timeout, worker_died, internal")
+    type: JobErrorType = Field(description=(
+        "invalid_spec: the spec breaks a rule only the model checks (errors[] names the "
+        "fields); invalid_options: the options do not suit the spec; no_equilibrium: no "
+        "curving equilibrium; solver_error: a deterministic failure of the solver (not "
+        "retried); timeout: longer than RAILDYN_JOB_TIMEOUT; worker_died: the worker died "
+        "RAILDYN_MAX_DEATHS times; internal: a machine fault, after RAILDYN_MAX_ATTEMPTS "
+        "attempts; unknown_kind: no worker runs this job kind (a version skew); missing: the "
+        "analysis or study was deleted while queued"))
     message: str = Field(description="What went wrong and how to fix it")
-    errors: list[dict[str, str]] = Field(
-        default_factory=list, description="Per-field problems: {field, message}"
-    )
+    errors: list[FieldProblem] = Field(
+        default_factory=list, description="Per-field problems (invalid_spec)")
 
 
 class AnalysisOut(BaseModel):
     """An analysis, its status and timings, and its result or error."""
 
     id: str = Field(description="Analysis id")
-    kind: Literal["stability", "curving"] = Field(description="Analysis kind")
+    kind: AnalysisKind = Field(description="Analysis kind")
     status: Status = Field(description="Queue state of the analysis")
     preset: str | None = Field(description="Preset the spec came from, if any")
     options: AnalysisOptions = Field(
@@ -106,7 +134,7 @@ class AnalysisOut(BaseModel):
 class PlotList(BaseModel):
     """The plots that exist for an analysis's result (none before it succeeds)."""
 
-    result_type: str | None = Field(description="Type of the result; null without one")
+    result_type: ResultType | None = Field(description="Type of the result; null without one")
     plots: list[PlotLink] = Field(description="Plots of that result type")
 
 
@@ -130,12 +158,12 @@ class AnalysisSummary(BaseModel):
     at GET /analyses/{id}."""
 
     id: str = Field(description="Analysis id")
-    kind: Literal["stability", "curving"] = Field(description="Analysis kind")
+    kind: AnalysisKind = Field(description="Analysis kind")
     status: Status = Field(description="Queue state of the analysis")
     preset: str | None = Field(description="Preset the spec came from, if any")
     created_at: datetime = Field(description="Submission time, UTC")
     finished_at: datetime | None = Field(description="End time, UTC")
-    result_type: str | None = Field(
+    result_type: ResultType | None = Field(
         description="Type of the result (stability.linear, stability.nonlinear, curving); "
                     "null until it succeeds")
     headline: Headline | None = Field(description="Headline numbers; null until it succeeds")

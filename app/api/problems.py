@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import logging
 import re
 import secrets
@@ -16,7 +17,7 @@ from starlette.exceptions import HTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from app.db.engine import UNAVAILABLE
-from app.errors import InvalidInput, ServiceError, Unauthorized
+from app.errors import InvalidInput, ServiceError
 from app.vehicles import FAMILY_TAGS
 
 MEDIA_TYPE = "application/problem+json"
@@ -29,8 +30,12 @@ log = logging.getLogger("raildyn.api")
 class FieldProblem(BaseModel):
     """One invalid field."""
 
-    field: str = Field(description="Dotted path of the field in the request, e.g. "
-                                   "spec.primary.lateral_stiffness (query parameters by name)")
+    field: str = Field(description=(
+        "Where the problem is: the dotted path of the field from the root of the JSON body "
+        "(spec.primary.lateral_stiffness, options.model, amplitude.0; list items by index, "
+        "an override by its own dotted path: overrides.primary.mass), a query or path "
+        "parameter by its name (limit, cursor), or (root) for a rule across fields or a "
+        "body that is not JSON"))
     message: str = Field(description="The rule the value breaks and how to fix it")
 
 
@@ -42,8 +47,8 @@ class Problem(BaseModel):
     status: int = Field(description="HTTP status code")
     detail: str = Field(description="What went wrong in this request")
     errors: list[FieldProblem] | None = Field(
-        default=None, description="Invalid fields (422 only)"
-    )
+        default=None, exclude_if=lambda errors: errors is None,
+        description="Invalid fields (400 and 422 only; absent otherwise)")
 
 
 def problem_response(status: int, detail: str, *, title: str | None = None,
@@ -55,17 +60,23 @@ def problem_response(status: int, detail: str, *, title: str | None = None,
         status=status, detail=detail,
         errors=None if errors is None else [FieldProblem(field=f, message=m) for f, m in errors],
     )
-    return JSONResponse(body.model_dump(exclude_none=True), status_code=status,
+    return JSONResponse(body.model_dump(), status_code=status,
                         media_type=MEDIA_TYPE, headers=headers)
+
+
+UNION_TAGS = {"spec": FAMILY_TAGS, "geometry": frozenset({"profiles", "table"})}
+"""Field -> the tags of its discriminated union, which pydantic puts in the location after
+the field (``spec.locomotive.primary``) and the field path leaves out."""
 
 
 def _field_path(loc: tuple[Any, ...]) -> str:
     """``("body", "spec", "locomotive", "primary", "mass")`` -> ``spec.primary.mass``: union
-    branch tags such as ``function-before[...]`` and the vehicle family's tag after
-    ``spec`` are dropped; the body as a whole is ``(root)``."""
+    branch tags such as ``function-before[...]``, the vehicle family's tag after ``spec``
+    and the geometry source after ``geometry`` are dropped; the body as a whole is
+    ``(root)``."""
     parts = [str(p) for p in loc[1:] if not (isinstance(p, str) and "[" in p)]
     kept = [p for i, p in enumerate(parts)
-            if not (i > 0 and parts[i - 1] == "spec" and p in FAMILY_TAGS)]
+            if not (i > 0 and p in UNION_TAGS.get(parts[i - 1], ()))]
     return ".".join(kept) or "(root)"
 
 
@@ -80,18 +91,35 @@ def validation_errors(exc: RequestValidationError) -> list[tuple[str, str]]:
     return errors
 
 
+def _json_error(exc: RequestValidationError) -> str | None:
+    """``the body is not JSON: Expecting ',' delimiter at line 3, column 7`` when FastAPI
+    could not decode the body (it reports the character offset as the location)."""
+    for err in exc.errors():
+        if err.get("type") == "json_invalid":
+            position = err["loc"][-1] if isinstance(err["loc"][-1], int) else 0
+            document = exc.body if isinstance(exc.body, str) else ""
+            decoded = json.JSONDecodeError(err.get("ctx", {}).get("error", "invalid JSON"),
+                                           document, position)
+            return (f"the body is not JSON: {decoded.msg} at line {decoded.lineno}, "
+                    f"column {decoded.colno}")
+    return None
+
+
 def install(app: FastAPI) -> None:
     """Register the problem+json handlers on ``app``."""
 
     @app.exception_handler(ServiceError)
     async def _service_error(_: Request, exc: ServiceError) -> JSONResponse:
         errors = exc.errors if isinstance(exc, InvalidInput) else None
-        headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
         return problem_response(exc.status, exc.detail, title=exc.title, errors=errors,
-                                headers=headers)
+                                headers=exc.headers())
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(_: Request, exc: RequestValidationError) -> JSONResponse:
+        unparsable = _json_error(exc)
+        if unparsable is not None:
+            return problem_response(400, unparsable, title="Unparsable body",
+                                    errors=[("(root)", unparsable)])
         errors = validation_errors(exc)
         detail = "; ".join(f"{field}: {message}" for field, message in errors)
         return problem_response(422, detail, title="Invalid request", errors=errors)
@@ -171,7 +199,29 @@ class CatchAll:
             await response(scope, receive, send)
 
 
+RETRY_AFTER_HEADER = {"Retry-After": {
+    "description": "Seconds to wait before retrying", "schema": {"type": "integer"}}}
+DESCRIPTIONS = {
+    400: "The body is not JSON (detail names the line and column)",
+    401: "Missing or wrong bearer token (only when the server sets RAILDYN_API_TOKEN)",
+    413: "Body over RAILDYN_MAX_BODY_BYTES",
+    422: "A field breaks a rule (errors[] names each)",
+    500: "Unexpected error; detail carries an error id that is in the server log",
+    503: "Unavailable for now (database unreachable, no worker, or the pool of synchronous "
+         "computations full): retry after Retry-After seconds",
+}
+
+
 def responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
-    """OpenAPI ``responses`` entries for problem statuses (media type fixed in app.main)."""
-    return {status: {"model": Problem, "description": HTTPStatus(status).phrase}
+    """OpenAPI ``responses`` entries for problem statuses (media type fixed in
+    app.api.document); a 503 declares its Retry-After header."""
+    return {status: {"model": Problem,
+                     "description": DESCRIPTIONS.get(status, HTTPStatus(status).phrase),
+                     **({"headers": RETRY_AFTER_HEADER} if status == 503 else {})}
             for status in statuses}
+
+
+SERVER_ERRORS = responses(500)
+"""What any operation may answer (declared on every router)."""
+DATABASE_ERRORS = responses(500, 503)
+"""What any operation that reads or writes the database may answer."""

@@ -2,7 +2,7 @@
 one position (``solver.contact.creep_forces``), answered beside the contact report.
 
 Quantities are numbers in SI or strings with units ("5 mm", "12 mrad", "10 kN", "2 m/s");
-bad values are answered 422 naming ``body.forces.<field>`` and the rule.
+bad values are answered 422 naming ``forces.<field>`` and the rule.
 """
 
 from __future__ import annotations
@@ -55,14 +55,14 @@ def _value(request: ForcesRequest, name: str, unit: str) -> float:
     try:
         return to_si(getattr(request, name), unit)
     except ValueError as exc:
-        raise InvalidInput([(f"body.forces.{name}", str(exc))]) from None
+        raise InvalidInput([(f"forces.{name}", str(exc))]) from None
 
 
 def _bounded(request: ForcesRequest, name: str) -> float:
     low, high, unit = LIMITS[name]
     value = _value(request, name, unit)
     if not low < value <= high:
-        raise InvalidInput([(f"body.forces.{name}",
+        raise InvalidInput([(f"forces.{name}",
                              f"must lie in ({low:g}, {high:g}] {unit}, got {value:g}")])
     return value
 
@@ -76,7 +76,7 @@ def with_forces(report: ContactReport, table: ContactTable | None,
         return answer
     yaw = _value(request, "yaw", "rad")
     if abs(yaw) > YAW_LIMIT:
-        raise InvalidInput([("body.forces.yaw", f"|yaw| must not exceed {YAW_LIMIT} rad")])
+        raise InvalidInput([("forces.yaw", f"|yaw| must not exceed {YAW_LIMIT} rad")])
     y = _value(request, "y", "m")
     try:
         answer.forces = creep_forces(
@@ -85,5 +85,5 @@ def with_forces(report: ContactReport, table: ContactTable | None,
             creep_law=request.creep_law, shear_modulus=_bounded(request, "shear_modulus"),
             poisson=request.poisson, longitudinal_creepage=request.longitudinal_creepage)
     except ValueError as exc:
-        raise InvalidInput([("body.forces.y", str(exc))]) from None
+        raise InvalidInput([("forces.y", str(exc))]) from None
     return answer

@@ -4,7 +4,7 @@ App. F and H): one definition used by the CLI, the service, its workers and the 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, WithJsonSchema, model_validator
 
@@ -91,6 +91,8 @@ class CurveCondition(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
+    kind: Literal["curving"] = Field(
+        default="curving", description="Tag of the options type (always sent back)")
     degree_of_curve: float | None = Field(
         default=None, ge=0, lt=180,
         description="Degree of curve D = 2·asin(50 ft / R), deg; 0: tangent track")
@@ -164,5 +166,5 @@ class CurveCondition(BaseModel):
 
     def arguments(self) -> dict[str, Any]:
         """Keyword arguments of :func:`solver.curving.analyze`."""
-        return {**self.model_dump(exclude={"misalignment"}),
+        return {**self.model_dump(exclude={"kind", "misalignment"}),
                 "misalignment": self.misalignment.as_tuple()}

@@ -16,6 +16,9 @@ class NonlinearOptions(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
+    kind: Literal["stability.nonlinear"] = Field(
+        default="stability.nonlinear",
+        description="Tag of the options type (always sent back)")
     method: Literal["nonlinear"] = Field(
         description="nonlinear: the freight wagon's nonlinear critical speed "
                     "(three-piece-freight specs only; see nonlinear_method)")
@@ -44,7 +47,7 @@ class NonlinearOptions(BaseModel):
 
     def ramp_arguments(self) -> dict[str, Any]:
         """Keyword arguments of the ramp-down (``critical_speed.ramp_critical_speed``)."""
-        return self.model_dump(exclude={"method", "nonlinear_method"})
+        return self.model_dump(exclude={"kind", "method", "nonlinear_method"})
 
 
 DEFAULT_OPTIONS = NonlinearOptions(method="nonlinear")
