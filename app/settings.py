@@ -33,7 +33,7 @@ class Settings(BaseSettings):
         default=20_000, gt=0, description="Largest accepted study, points (422 above)"
     )
     study_chunk_points: int = Field(
-        default=500, gt=0, description="Study points per job (one batched solver call each)"
+        default=500, gt=0, description="Most study points per job (one batched solver call each)"
     )
     job_timeout: float = Field(
         default=600.0, gt=0, description="Wall-clock limit of one job attempt, s"
@@ -51,7 +51,17 @@ class Settings(BaseSettings):
         default=5.0, gt=0, description="Interval of lease renewal and worker heartbeat, s"
     )
     poll_seconds: float = Field(
-        default=0.2, gt=0, description="Idle worker's wait between claim attempts, s"
+        default=0.2, gt=0, description="Idle worker's wait between claim attempts on SQLite, s"
+    )
+    idle_poll_seconds: float = Field(
+        default=60.0, gt=0,
+        description="PostgreSQL: an idle worker's longest wait between claim attempts, s "
+                    "(it is woken at once by LISTEN/NOTIFY; the poll finds expired leases)",
+    )
+    study_chunk_seconds: float = Field(
+        default=10.0, gt=0,
+        description="Target wall time of one study chunk, s (its points = this over the "
+                    "measured cost per point, at most study_chunk_points)",
     )
 
     @field_validator("api_token")

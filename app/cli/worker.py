@@ -54,12 +54,28 @@ def worker(
         None, "--database-url", help="Queue database (default: RAILDYN_DATABASE_URL or "
         "sqlite:///./raildyn.db); a postgresql+psycopg:// URL joins a cluster."
     ),
+    exit_when_idle: float | None = typer.Option(
+        None, "--exit-when-idle", min=0, metavar="SECONDS",
+        help="Each worker exits after this long with nothing to claim; the command exits 0 "
+        "when all have (a batch job that ends when the queue is drained)."
+    ),
+    stop_claiming_after: float | None = typer.Option(
+        None, "--stop-claiming-after", min=0, metavar="SECONDS",
+        help="Claim nothing new this long after start: finish the running jobs and exit 0 "
+        "(an allocation's walltime minus the longest job)."
+    ),
 ) -> None:
-    """Run worker processes against the queue database until interrupted.
+    """Run worker processes against the queue database until interrupted (or, with
+    --exit-when-idle / --stop-claiming-after, until their work is done).
 
     A database that cannot be reached is waited for (with backoff, one log line when it
     goes and one when it is back): a worker machine may well start before the database."""
+    import time
+
     from app.queue.supervisor import supervise
+    from app.queue.worker import Lifetime
 
     logging.basicConfig(level=logging.INFO, format=LOG_FORMAT)
-    supervise(settings_for(database_url), concurrency, worker_tasks())
+    claim_until = None if stop_claiming_after is None else time.time() + stop_claiming_after
+    supervise(settings_for(database_url), concurrency, worker_tasks(),
+              lifetime=Lifetime(exit_when_idle=exit_when_idle, claim_until=claim_until))

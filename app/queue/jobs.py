@@ -13,6 +13,12 @@ a result is written at most once. Claims are atomic: SQLite serialises them with
 ``BEGIN IMMEDIATE`` (see :mod:`app.db.engine`), PostgreSQL with ``FOR UPDATE SKIP LOCKED`` so
 concurrent workers on many machines take different rows without waiting on each other.
 Lower ``priority`` is claimed first: interactive analyses before study chunks.
+
+Leases run on one clock: on PostgreSQL the database's (``now()``, the same for every machine
+of a cluster, so the workers' clocks need not agree); SQLite serves one machine and uses that
+machine's clock. A transaction that makes a job runnable (enqueue, requeue, release, resume)
+also sends ``NOTIFY raildyn_jobs`` on PostgreSQL, delivered at commit, which wakes the idle
+workers listening for it (:mod:`app.queue.wakeup`).
 """
 
 from __future__ import annotations
@@ -22,7 +28,18 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, cast
 
-from sqlalchemy import CursorResult, Select, Update, select, update
+from sqlalchemy import (
+    ColumnElement,
+    CursorResult,
+    Float,
+    Select,
+    Update,
+    func,
+    literal,
+    select,
+    text,
+    update,
+)
 from sqlalchemy.orm import Session
 
 from app.db.engine import Database
@@ -76,8 +93,33 @@ class Completion:
     record: Record | None = None
 
 
+CHANNEL = "raildyn_jobs"
+"""PostgreSQL notification channel: a job became runnable."""
+
+DATABASE_NOW: ColumnElement[float] = func.date_part("epoch", func.now(), type_=Float)
+"""PostgreSQL's clock in epoch seconds (``now()``: the start of the current transaction)."""
+
+Clock = float | ColumnElement[float]
+"""A time in epoch seconds: a number, or the database's clock evaluated in the statement."""
+
+
 def _now(now: float | None) -> float:
     return time.time() if now is None else now
+
+
+def _clock(db: Database, now: float | None) -> Clock:
+    """The time of lease arithmetic: ``now`` when given (tests drive the clock), else the
+    database's on PostgreSQL and this machine's on SQLite."""
+    if now is not None:
+        return now
+    return time.time() if db.sqlite else DATABASE_NOW
+
+
+def notify_runnable(session: Session) -> None:
+    """Wake idle listening workers when this transaction commits (PostgreSQL; PostgreSQL
+    folds identical notifications of one transaction into one). SQLite workers poll."""
+    if session.get_bind().dialect.name == "postgresql":
+        session.execute(text("SELECT pg_notify(:channel, '')"), {"channel": CHANNEL})
 
 
 def enqueue(
@@ -100,6 +142,7 @@ def enqueue(
         created_at=_now(now),
     )
     session.add(job)
+    notify_runnable(session)
     return job
 
 
@@ -115,15 +158,16 @@ def claim(
     A worker just back from a database outage claims with ``reclaim=False``: every lease
     expired during the outage, and their holders, alive, renew them on their next beat.
     """
-    now = _now(now)
+    clock = _clock(db, now)
     with db.read_session() as session:  # an idle poll need not take the write lock
-        if session.scalars(_runnable(now, reclaim).with_only_columns(Job.id)).first() is None:
+        if session.scalars(_runnable(clock, reclaim).with_only_columns(Job.id)).first() is None:
             return None
     with db.write_session() as session:
         while True:
-            job = _next_runnable(session, db.sqlite, now, reclaim)
-            if job is None:
+            found = _next_runnable(session, db.sqlite, clock, reclaim)
+            if found is None:
                 return None
+            job, now = found
             if job.state == RUNNING:
                 job.deaths += 1
                 if job.cancel_requested:
@@ -142,7 +186,7 @@ def claim(
                          worker, job.attempt, job.timeout)
 
 
-def _runnable(now: float, reclaim: bool = True) -> Select[Job]:
+def _runnable(now: Clock, reclaim: bool = True) -> Select[Job]:
     """Queued jobs and (with ``reclaim``) running ones whose lease expired, in claim order."""
     expired = (Job.state == RUNNING) & (Job.lease_expires_at < now)
     return (
@@ -153,11 +197,16 @@ def _runnable(now: float, reclaim: bool = True) -> Select[Job]:
     )
 
 
-def _next_runnable(session: Session, sqlite: bool, now: float, reclaim: bool) -> Job | None:
-    query = _runnable(now, reclaim)
+def _next_runnable(session: Session, sqlite: bool, clock: Clock,
+                   reclaim: bool) -> tuple[Job, float] | None:
+    """The next runnable job (row locked on PostgreSQL) and the clock's value in this
+    transaction, read in the same statement."""
+    at = clock if isinstance(clock, ColumnElement) else literal(clock, Float)
+    query = _runnable(clock, reclaim).add_columns(at)
     if not sqlite:
-        query = query.with_for_update(skip_locked=True)
-    return session.scalars(query).first()
+        query = query.with_for_update(skip_locked=True, of=Job)
+    row = session.execute(query).first()
+    return None if row is None else (row[0], float(row[1]))
 
 
 def _finish(job: Job, state: str, now: float, *, result: Any = None,
@@ -185,7 +234,7 @@ def heartbeat(db: Database, claim: Claim, *, lease_seconds: float,
     with db.write_session() as session:
         row = session.execute(
             _fenced(claim)
-            .values(lease_expires_at=_now(now) + lease_seconds)
+            .values(lease_expires_at=_clock(db, now) + lease_seconds)
             .returning(Job.cancel_requested)
         ).first()
     return Lease(held=row is not None, cancel_requested=bool(row and row[0]))
@@ -207,7 +256,7 @@ def fail(db: Database, claim: Claim, error: dict[str, Any], *, retry: bool,
          record: Record | None = None, now: float | None = None) -> bool:
     """Record a failed attempt (fenced): requeue while ``retry`` and failures < max_attempts;
     when the job is failed for good, ``record`` writes in the same transaction."""
-    now = _now(now)
+    clock = _clock(db, now)
     failures = Job.failures + 1
     with db.write_session() as session:
         requeued = retry and _execute(session,
@@ -217,9 +266,10 @@ def fail(db: Database, claim: Claim, error: dict[str, Any], *, retry: bool,
                     error=error)
         ).rowcount == 1
         if requeued:
+            notify_runnable(session)
             return True
         failed = _execute(session,
-            _fenced(claim).values(state=FAILED, failures=failures, finished_at=now,
+            _fenced(claim).values(state=FAILED, failures=failures, finished_at=clock,
                                   lease_expires_at=None, error=error)
         ).rowcount == 1
         if failed and record is not None:
@@ -230,9 +280,12 @@ def fail(db: Database, claim: Claim, error: dict[str, Any], *, retry: bool,
 def release(db: Database, claim: Claim) -> bool:
     """Give a job back to the queue (its worker is shutting down); not counted as a failure."""
     with db.write_session() as session:
-        return _execute(session,
+        released = _execute(session,
             _fenced(claim).values(state=QUEUED, worker=None, lease_expires_at=None)
         ).rowcount == 1
+        if released:
+            notify_runnable(session)
+        return released
 
 
 def _transition(db: Database, claim: Claim, *, state: str, result: Any = None,
@@ -240,7 +293,7 @@ def _transition(db: Database, claim: Claim, *, state: str, result: Any = None,
     with db.write_session() as session:
         moved = _execute(session,
             _fenced(claim).values(state=state, result=result, error=None,
-                                  finished_at=_now(now), lease_expires_at=None)
+                                  finished_at=_clock(db, now), lease_expires_at=None)
         ).rowcount == 1
         if moved and record is not None:
             record(session)
@@ -274,4 +327,6 @@ def resume(session: Session, jobs: list[Job]) -> int:
             job.worker, job.lease_expires_at, job.result, job.error = None, None, None, None
             job.failures, job.deaths = 0, 0
             resumed += 1
+    if resumed:
+        notify_runnable(session)
     return resumed

@@ -1,10 +1,12 @@
 """A worker process: claim a job, run it under a heartbeat-renewed lease, record the outcome.
 
 One process runs one job at a time in its main thread; a heartbeat thread renews the lease and
-the worker's liveness row every ``heartbeat_seconds``. When the heartbeat learns that the job
-was cancelled or that the lease was lost, or when the per-job timeout expires (SIGALRM), the
-job is interrupted by an exception raised in the main thread between Python bytecodes.
-SIGTERM releases the current job back to the queue and stops the process, and so does the
+the worker's liveness row every ``heartbeat_seconds`` (an idle worker renews its liveness row
+every half lease only, so that a thousand idle workers cost the database little; between
+claim attempts it waits as :mod:`app.queue.wakeup` describes). When the heartbeat learns
+that the job was cancelled or that the lease was lost, or when the per-job timeout expires
+(SIGALRM), the job is interrupted by an exception raised in the main thread between Python
+bytecodes. SIGTERM releases the current job back to the queue and stops the process, and so does the
 death of the supervising process; SIGINT is left to the supervisor (a Ctrl-C reaches the
 whole process group).
 
@@ -12,6 +14,11 @@ The database may go away (a restart, a failover, the network): every database ca
 loop is retried with exponential backoff (:meth:`WorkerProcess._with_database`), recording an
 outcome under the same claim, so the fencing still tells this attempt from any later one. The
 worker logs one line when the database becomes unreachable and one when it is back.
+
+A worker in a batch allocation ends by itself (:class:`Lifetime`): after ``exit_when_idle``
+seconds with nothing to claim (the queue is drained), or at ``claim_until`` (an epoch time:
+the allocation's walltime minus the longest job), after which it finishes its running job,
+claims nothing new and exits.
 """
 
 from __future__ import annotations
@@ -34,6 +41,7 @@ from app.db.engine import UNAVAILABLE, Database
 from app.db.tables import Worker
 from app.queue import jobs
 from app.queue.failures import classify
+from app.queue.wakeup import Wakeup
 from app.settings import Settings
 
 log = logging.getLogger("raildyn.worker")
@@ -43,6 +51,9 @@ BACKOFF_FIRST_SECONDS = 0.25
 """First pause before retrying a database call that failed; doubled up to the cap."""
 BACKOFF_CAP_SECONDS = 15.0
 """Longest pause between attempts to reach the database, s."""
+IDLE_LIVENESS_FRACTION = 0.5
+"""An idle worker renews its liveness row every this fraction of ``lease_seconds`` (/ready
+counts a worker alive for one lease after its last renewal)."""
 OUTAGE_GRACE_BEATS = 2
 """Heartbeats after an outage during which expired leases are not reclaimed (their holders
 renew them first)."""
@@ -125,6 +136,31 @@ class DatabaseState:
                 self.up_since is None or time.monotonic() - self.up_since >= seconds)
 
 
+@dataclass(frozen=True)
+class Lifetime:
+    """When a worker stops by itself (None: never, it runs until SIGTERM)."""
+
+    exit_when_idle: float | None = None
+    """Exit after this many seconds in a row with nothing to claim, s."""
+    claim_until: float | None = None
+    """Claim nothing after this epoch time; finish the running job and exit."""
+
+    def claiming(self, now: float) -> bool:
+        return self.claim_until is None or now < self.claim_until
+
+    def idle_over(self, idle_seconds: float) -> bool:
+        return self.exit_when_idle is not None and idle_seconds >= self.exit_when_idle
+
+    def longest_wait(self, idle_seconds: float, now: float) -> float:
+        """How long an idle worker may wait before it must look at the clock again, s."""
+        waits = [float("inf")]
+        if self.exit_when_idle is not None:
+            waits.append(self.exit_when_idle - idle_seconds)
+        if self.claim_until is not None:
+            waits.append(self.claim_until - now)
+        return max(min(waits), 0.0)
+
+
 def _unknown_kind(claim: jobs.Claim, db: Database) -> Any:
     raise PermanentJobError("unknown_kind", f"no runner for job kind {claim.kind!r}")
 
@@ -141,10 +177,12 @@ class WorkerProcess:
     """The claim-run-record loop of one OS process."""
 
     def __init__(self, settings: Settings, tasks: Mapping[str, Task],
-                 parent_pid: int | None = None):
+                 parent_pid: int | None = None, lifetime: Lifetime | None = None):
         """``tasks``: job kind -> task (built by the command that starts the workers);
-        ``parent_pid``: the supervisor; the worker stops if it is re-parented (orphaned)."""
+        ``parent_pid``: the supervisor; the worker stops if it is re-parented (orphaned);
+        ``lifetime``: when it stops by itself."""
         self.settings, self.tasks, self.parent_pid = settings, tasks, parent_pid
+        self.lifetime = lifetime or Lifetime()
         self.db = Database(settings.database_url)
         self.id = worker_id()
         self._claim: jobs.Claim | None = None
@@ -153,6 +191,10 @@ class WorkerProcess:
         self._stop = threading.Event()
         self._main = threading.main_thread()
         self.database = DatabaseState(self.id)
+        self.wakeup = Wakeup(self.db, self._stop, settings.poll_seconds,
+                             settings.idle_poll_seconds)
+        self._liveness_at = -float("inf")
+        """When the liveness row was last renewed (monotonic)."""
 
     def run(self, max_jobs: int | None = None) -> int:
         """Loop until SIGTERM (or ``max_jobs`` jobs); returns the number of jobs run."""
@@ -163,15 +205,26 @@ class WorkerProcess:
         beat = threading.Thread(target=self._heartbeat_loop, daemon=True, name="heartbeat")
         beat.start()
         done = 0
+        idle_since = time.monotonic()
         try:
             while not self._stop.is_set() and (max_jobs is None or done < max_jobs):
+                if not self.lifetime.claiming(time.time()):
+                    log.info("worker %s: claiming time is over; stopping", self.id)
+                    break
                 if self._run_next():
                     done += 1
-                else:
-                    self._stop.wait(self.settings.poll_seconds)
+                    idle_since = time.monotonic()
+                    continue
+                idle = time.monotonic() - idle_since
+                if self.lifetime.idle_over(idle):
+                    log.info("worker %s: nothing to claim for %.1f s; stopping", self.id, idle)
+                    break
+                self.wakeup.wait(min(self.wakeup.poll_seconds,
+                                     self.lifetime.longest_wait(idle, time.time())))
         finally:
             self._stop.set()
             beat.join()
+            self.wakeup.close()
             self._deregister()
             self.db.dispose()
         return done
@@ -314,13 +367,19 @@ class WorkerProcess:
         signal.pthread_kill(ident, signal.SIGUSR1)
 
     def _beat(self) -> None:
-        now = time.time()
-        with self.db.write_session() as session:
-            session.execute(update(Worker).where(Worker.id == self.id).values(heartbeat_at=now))
+        """Renew the liveness row (every beat while a job runs, every half lease when idle)
+        and the running job's lease (on the database's clock, see :mod:`app.queue.jobs`)."""
         claim = self._claim
+        idle_period = IDLE_LIVENESS_FRACTION * self.settings.lease_seconds
+        if claim is None and time.monotonic() - self._liveness_at < idle_period:
+            return
+        with self.db.write_session() as session:
+            session.execute(update(Worker).where(Worker.id == self.id)
+                            .values(heartbeat_at=time.time()))
+        self._liveness_at = time.monotonic()
         if claim is None:
             return
-        lease = jobs.heartbeat(self.db, claim, lease_seconds=self.settings.lease_seconds, now=now)
+        lease = jobs.heartbeat(self.db, claim, lease_seconds=self.settings.lease_seconds)
         reason = CANCELLED if lease.cancel_requested else None if lease.held else LEASE_LOST
         if reason is not None and self._claim is claim:
             self._signal_main(reason)
@@ -330,6 +389,7 @@ class WorkerProcess:
         with self.db.write_session() as session:
             session.merge(Worker(id=self.id, hostname=socket.gethostname(), pid=os.getpid(),
                                  started_at=now, heartbeat_at=now))
+        self._liveness_at = time.monotonic()
 
     def _deregister(self) -> None:
         try:

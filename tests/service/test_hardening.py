@@ -332,7 +332,7 @@ class _DeadProcess:
 
 def test_workers_that_die_young_are_restarted_with_growing_pauses(monkeypatch):
     """Hole 8: no respawn storm (formerly one new worker every few seconds, forever)."""
-    monkeypatch.setattr(supervisor, "start_worker", lambda settings, tasks: _DeadProcess())
+    monkeypatch.setattr(supervisor, "start_worker", lambda *_: _DeadProcess())
     slot = supervisor.Slot.start(Settings(), {})
     restarts, now = [], 0.0
     while now < 300:

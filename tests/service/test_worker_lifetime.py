@@ -1,0 +1,122 @@
+"""Workers for batch systems, as real processes on SQLite and PostgreSQL: ``--exit-when-idle``
+drains the queue and exits 0, ``--stop-claiming-after`` finishes its running job, claims
+nothing new and exits 0; on PostgreSQL an idle worker is woken by NOTIFY, not by its slow
+poll, and its leases are on the database's clock."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator
+
+import pytest
+from sqlalchemy import select, text
+
+from app.db.engine import Database
+from app.db.tables import Job
+from app.queue import jobs
+from tests.service.conftest import postgres_schema_url
+from tests.service.harness import Process, completions, wait_until
+
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(240)]
+
+
+@pytest.fixture
+def postgres_url(postgres_user: str) -> Iterator[str]:
+    yield from postgres_schema_url(postgres_user)
+
+
+def _enqueue_noops(db: Database, count: int, seconds: float) -> list[int]:
+    with db.write_session() as session:
+        queued = [jobs.enqueue(session, "noop", payload={"seconds": seconds}, max_attempts=3,
+                               timeout=60.0) for _ in range(count)]
+        session.flush()
+        return [job.id for job in queued]
+
+
+def _jobs(db: Database) -> list[Job]:
+    with db.read_session() as session:
+        return list(session.scalars(select(Job).order_by(Job.id)))
+
+
+def _exit_status(process: Process, timeout: float) -> int:
+    return wait_until(lambda: (rc := process.popen.poll()) is not None and (rc,), timeout,
+                      f"the worker command to exit (log {process.log})")[0]
+
+
+def test_exit_when_idle_drains_the_queue_and_exits_0(database_url, tmp_path):
+    db = Database(database_url)
+    ids = _enqueue_noops(db, 8, seconds=0.1)
+    workers = Process(["worker", "--concurrency", "2", "--exit-when-idle", "2",
+                       "--database-url", database_url], tmp_path / "workers.log")
+    try:
+        status = _exit_status(workers, 120)
+    finally:
+        workers.stop()
+    final = _jobs(db)
+    db.dispose()
+    assert status == 0, workers.text()
+    assert {j.state for j in final} == {jobs.SUCCEEDED}
+    assert completions(workers) == dict.fromkeys(ids, 1)
+    assert workers.text().count("nothing to claim for") == 2
+    assert "all 2 workers ended by themselves" in workers.text()
+
+
+def test_stop_claiming_after_finishes_the_running_job_and_claims_nothing_new(database_url,
+                                                                              tmp_path):
+    db = Database(database_url)
+    _enqueue_noops(db, 6, seconds=8.0)
+    stop_after = 30.0  # more than the worker's start-up on a loaded machine (up to 15 s)
+    started = time.time()
+    worker = Process(["worker", "--concurrency", "1", "--stop-claiming-after", str(stop_after),
+                      "--database-url", database_url], tmp_path / "worker.log")
+    try:
+        status = _exit_status(worker, 120)
+    finally:
+        worker.stop()
+    final = _jobs(db)
+    db.dispose()
+    assert status == 0, worker.text()
+    done = [j for j in final if j.state == jobs.SUCCEEDED]
+    untouched = [j for j in final if j.state == jobs.QUEUED and j.attempt == 0]
+    assert done, f"the worker should have run a job before its claiming time ended: {worker.text()}"
+    assert len(done) + len(untouched) == 6  # none released, cancelled or left running
+    assert all(j.attempt == 1 and j.started_at < started + stop_after for j in done)
+    assert max(j.finished_at for j in done) > started + stop_after, \
+        "the last job should have been running when claiming stopped, and finished"
+    assert "claiming time is over" in worker.text()
+
+
+@pytest.mark.postgres
+def test_an_idle_postgres_worker_is_woken_by_notify_not_by_its_poll(postgres_url, tmp_path):
+    db = Database(postgres_url)
+    worker = Process(["worker", "--concurrency", "1", "--database-url", postgres_url],
+                     tmp_path / "worker.log", env={"RAILDYN_IDLE_POLL_SECONDS": "600"})
+    try:
+        wait_until(lambda: _registered(db), 60, "the worker to register")
+        time.sleep(2.0)  # it has found nothing and is waiting on LISTEN
+        (job_id,) = _enqueue_noops(db, 1, seconds=0.0)
+        enqueued = time.time()
+        wait_until(lambda: completions(worker).get(job_id), 30, "the job to be run")
+        latency = time.time() - enqueued
+    finally:
+        worker.stop()
+        db.dispose()
+    assert latency < 10.0, f"woken after {latency:.1f} s: by the 600 s poll?"
+
+
+def _registered(db: Database) -> bool:
+    with db.read_session() as session:
+        return session.execute(text("SELECT count(*) FROM workers")).scalar_one() > 0
+
+
+@pytest.mark.postgres
+def test_postgres_leases_are_on_the_database_clock(postgres_url):
+    db = Database(postgres_url)
+    _enqueue_noops(db, 1, seconds=0.0)
+    claim = jobs.claim(db, "w", lease_seconds=30.0, max_deaths=3)
+    assert claim is not None
+    with db.read_session() as session:
+        clock = session.execute(text("SELECT date_part('epoch', now())")).scalar_one()
+        lease = session.get(Job, claim.job_id).lease_expires_at
+    db.dispose()
+    assert lease - 30.0 == pytest.approx(clock, abs=2.0)
