@@ -20,6 +20,7 @@ from app.plots.units import UnitSystem, convert, display_unit
 from app.queue import jobs
 from app.settings import Settings
 from app.studies import axes as study_axes
+from app.studies import chunks
 from app.studies.schemas import (
     Progress,
     ResolvedAxis,
@@ -76,20 +77,24 @@ def resolve(request: StudyRequest, max_points: int | None = None) -> ResolvedStu
 
 
 def submit(db: Database, settings: Settings, request: StudyRequest) -> StudyOut:
-    """Resolve the study, then store it and its chunk jobs in one transaction."""
+    """Resolve the study, then store it and its chunk jobs in one transaction; chunks hold
+    about ``study_chunk_seconds`` of work each (:mod:`app.studies.chunks`)."""
     study = resolve(request, settings.max_study_points)
     now = time.time()
+    key = chunks.cost_key(table_kind(study.kind, study.options),
+                          getattr(study.options.stability, "model", None))
     with db.write_session() as session:
         row = Study(id=new_id("st"), kind=study.kind, created_at=now,
                     base_spec=study.base.model_dump(), axes=[a.model_dump() for a in study.axes],
                     combine=study.combine, options=study.options.model_dump(),
                     total_points=study.total)
         session.add(row)
-        chunk = (1 if study.options.stability.method == "nonlinear"
-                 else settings.study_chunk_points)
+        chunk = chunks.chunk_points(chunks.seconds_per_point(session, key),
+                                    settings.study_chunk_seconds, settings.study_chunk_points)
         row.jobs = [
-            jobs.enqueue(session, "study_chunk", priority=jobs.PRIORITY_STUDY,
-                         payload={"start": start, "stop": min(start + chunk, study.total)},
+            jobs.enqueue(session, chunks.CHUNK_KIND, priority=jobs.PRIORITY_STUDY,
+                         payload={"start": start, "stop": min(start + chunk, study.total),
+                                  "cost_key": key},
                          study_id=row.id, max_attempts=settings.max_attempts,
                          timeout=settings.job_timeout, now=now)
             for start in range(0, study.total, chunk)
