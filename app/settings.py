@@ -54,9 +54,10 @@ class Settings(BaseSettings):
         default=0.2, gt=0, description="Idle worker's wait between claim attempts on SQLite, s"
     )
     idle_poll_seconds: float = Field(
-        default=60.0, gt=0,
+        default=30.0, gt=0,
         description="PostgreSQL: an idle worker's longest wait between claim attempts, s "
-                    "(it is woken at once by LISTEN/NOTIFY; the poll finds expired leases)",
+                    "(it is woken at once by LISTEN/NOTIFY; this poll finds the expired "
+                    "leases of dead workers)",
     )
     study_chunk_seconds: float = Field(
         default=10.0, gt=0,

@@ -2,7 +2,7 @@
 
 One process runs one job at a time in its main thread; a heartbeat thread renews the lease and
 the worker's liveness row every ``heartbeat_seconds`` (an idle worker renews its liveness row
-every half lease only, so that a thousand idle workers cost the database little; between
+every two thirds of a lease only, so that a thousand idle workers cost the database little; between
 claim attempts it waits as :mod:`app.queue.wakeup` describes). When the heartbeat learns
 that the job was cancelled or that the lease was lost, or when the per-job timeout expires
 (SIGALRM), the job is interrupted by an exception raised in the main thread between Python
@@ -51,9 +51,10 @@ BACKOFF_FIRST_SECONDS = 0.25
 """First pause before retrying a database call that failed; doubled up to the cap."""
 BACKOFF_CAP_SECONDS = 15.0
 """Longest pause between attempts to reach the database, s."""
-IDLE_LIVENESS_FRACTION = 0.5
+IDLE_LIVENESS_FRACTION = 2 / 3
 """An idle worker renews its liveness row every this fraction of ``lease_seconds`` (/ready
-counts a worker alive for one lease after its last renewal)."""
+counts a worker alive for one lease after its last renewal; the heartbeat thread looks every
+``heartbeat_seconds``, so the renewal comes at most one beat later)."""
 OUTAGE_GRACE_BEATS = 2
 """Heartbeats after an outage during which expired leases are not reclaimed (their holders
 renew them first)."""
@@ -367,7 +368,7 @@ class WorkerProcess:
         signal.pthread_kill(ident, signal.SIGUSR1)
 
     def _beat(self) -> None:
-        """Renew the liveness row (every beat while a job runs, every half lease when idle)
+        """Renew the liveness row (every beat while a job runs, every 2/3 lease when idle)
         and the running job's lease (on the database's clock, see :mod:`app.queue.jobs`)."""
         claim = self._claim
         idle_period = IDLE_LIVENESS_FRACTION * self.settings.lease_seconds

@@ -20,8 +20,10 @@ FAST_QUEUE_ENV = {
     "RAILDYN_LEASE_SECONDS": "2",
     "RAILDYN_HEARTBEAT_SECONDS": "0.5",
     "RAILDYN_POLL_SECONDS": "0.05",
+    "RAILDYN_IDLE_POLL_SECONDS": "0.5",
 }
-"""Short leases so that lease expiry after a crash happens within the test's patience."""
+"""Short leases so that lease expiry after a crash happens within the test's patience (and a
+short fallback poll on PostgreSQL: idle workers find expired leases by polling)."""
 
 T = TypeVar("T")
 COMPLETED = re.compile(r"worker (\S+) completed job (\d+) attempt (\d+)")
