@@ -59,9 +59,11 @@ class Wakeup:
             return any(True for _ in connection.notifies(timeout=seconds, stop_after=1))
         except (psycopg.Error, OSError, *UNAVAILABLE) as exc:
             # the database went away: drop the connection, sleep (the claim loop waits for
-            # the database with backoff) and listen again on the next wait
-            log.info("wake-up connection lost (%s); polling until it is back",
-                     type(exc).__name__)
+            # the database with backoff) and listen again on the next wait; one log line
+            # per lost connection, none per failed reconnection
+            if self._connection is not None:
+                log.info("wake-up connection lost (%s); listening again when the database "
+                         "is back", type(exc).__name__)
             self.close()
             self.stop.wait(seconds)
             return False
