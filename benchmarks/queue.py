@@ -18,7 +18,7 @@ import psycopg
 from sqlalchemy import func, select
 
 from app.db.engine import Database
-from app.db.tables import Job
+from app.db.tables import Job, Worker
 from app.queue import jobs
 from benchmarks.service import _enqueue_noops, _postgres_schema, _process
 
@@ -71,6 +71,18 @@ def _scans(schema_url: str) -> int:
     return int(row[0]) if row else 0
 
 
+def _registered(url: str, count: int) -> None:
+    db = Database(url)
+    deadline = time.monotonic() + 300
+    while time.monotonic() < deadline:
+        with db.read_session() as session:
+            if session.scalar(select(func.count()).select_from(Worker).where(
+                    Worker.stopped_at.is_(None))) == count:
+                break
+        time.sleep(0.5)
+    db.dispose()
+
+
 def idle_queries(url: str, directory: Path, env: dict[str, str], name: str, label: str) -> dict:
     """Statements per idle worker per second over ``IDLE_WINDOW_S``, ``IDLE_WORKERS``
     workers started on an empty queue."""
@@ -81,7 +93,8 @@ def idle_queries(url: str, directory: Path, env: dict[str, str], name: str, labe
     try:
         with _process("worker", "--concurrency", str(IDLE_WORKERS), "--database-url", url,
                       log=directory / f"idle-{name}.log"):
-            time.sleep(20.0 + STATS_SETTLE_S)  # start-up and its first claims are not idle
+            _registered(url, IDLE_WORKERS)
+            time.sleep(STATS_SETTLE_S)  # start-up and its first claims are not idle
             before = _scans(url)
             time.sleep(IDLE_WINDOW_S)
             after = _scans(url)
