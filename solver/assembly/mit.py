@@ -77,6 +77,20 @@ def vehicle15(spec: VehicleSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS
                         _contacts(all_wheelsets, wheelset_force_blocks(spec, assumptions)))
 
 
+def half_vehicle(spec: VehicleSpec, truck: str = "front",
+                 assumptions: Assumptions = DEFAULT_ASSUMPTIONS) -> VehicleModel:
+    """The App. H.1.1 curving model as an assembly: one truck (no roll) under half the
+    carbody, whose lateral is free and whose yaw is held along the vehicle's chord (the
+    carbody body at x = 0 has a lateral coordinate only); front (s = +1) or rear truck."""
+    body = spec.carbody
+    carbody = Body("carbody", ("lateral",), {"lateral": 0.5 * (body.mass + body.payload_mass)},
+                   height=_carbody_height(spec))
+    wheelsets, frame, elements = _generic_truck(spec, "", 1 if truck == "front" else -1,
+                                                carbody, rolls=False)
+    return VehicleModel((*wheelsets, frame, carbody), tuple(elements),
+                        _contacts(wheelsets, wheelset_force_blocks(spec, assumptions)))
+
+
 def _carbody_height(spec: VehicleSpec) -> float:
     return (spec.truck.cg_height + spec.truck.secondary_height
             + spec.carbody.cg_height_above_secondary)

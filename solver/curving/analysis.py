@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import cast
 
@@ -262,7 +263,7 @@ def _truck_result(spec: VehicleSpec, condition: Curve, position: str,
         truck_lateral=state.truck_lateral, truck_yaw=state.truck_yaw,
         secondary_yaw_torque=state.secondary_torque,
         wheelsets=wheelsets, wheels=wheels,
-        power_balance_error=_power_balance_error(state, kappa, drive_torque),
+        power_balance_error=power_balance_error(state.wheelsets, kappa, drive_torque),
         continuation_steps=state.continuation_steps,
     )
 
@@ -313,10 +314,12 @@ def _contact_type(load_share: np.ndarray, angle: np.ndarray) -> ContactType:
     return "flange" if load_share[1] > load_share[0] else "tread"
 
 
-def _power_balance_error(state: TruckState, curvature: float, drive_torque: float) -> float:
-    """F-33 per wheelset: work = F_x,ext(1 + κy) - κ M_z,ext + T_d·Ω/V, Ω/V = (1+β)/r0."""
+def power_balance_error(wheelsets: Sequence[WheelsetState], curvature: float,
+                        drive_torque: float) -> float:
+    """Relative error of F-33 summed over ``wheelsets``: work = F_x,ext(1 + κy) - κ M_z,ext
+    + T_d·Ω/V per wheelset, Ω/V = (1+β)/r0."""
     work, external = 0.0, 0.0
-    for w in state.wheelsets:
+    for w in wheelsets:
         work += w.patches.work.sum()
         external += (-w.force[0] * (1 + curvature * w.lateral) + curvature * w.moment[2]
                      + drive_torque * (1 + w.spin) / w.nominal_radius)

@@ -1,0 +1,298 @@
+"""Steady-state curving as the equilibrium of an assembled vehicle model (issue 26).
+
+Coordinates q are the model's own ones measured from the curved track: each body's lateral
+offset from the track centre line at its c.g., its yaw from the local tangent (a
+wheelset's angle of attack), its longitudinal displacement from the radial position. On a
+curve of signed curvature κ the suspension sees the bodies' absolute displacements in the
+frame of the vehicle centre's tangent, q + κ·g with, per body at (x_b, y_b) (App. H.1.1's
+convention: curving to the right for κ > 0, the left rail outer):
+    lateral  -x_b²/2,   yaw  -x_b,   longitudinal  y_b·x_b
+(the local tangent at x_b is turned by -κ x_b and the centre line is offset by -κ x_b²/2;
+each wheelset's radial yaw relative to its frame, -κ a_x, is the difference of two such
+terms). The equilibrium of every coordinate and every wheelset's contact unknowns
+(``solver.curving.wheelset``: wheel loads, flange shares, spin, rails) is
+    -K (q + κ g) + Σ_breakaway + Q_contact(q, c; κ) + Q_unbalanced = 0,
+    r_w(q, c; κ) = 0 per wheelset,
+with K the assembled linear elements (their steering offsets included), the breakaway
+elements of :class:`Breakaway` (a spring whose force is limited to ±T_b, MIT Fig. H.7),
+the wheel/rail force and yaw moment of each wheelset from its contact table and creep law
+(App. F, G: ``solver.curving.wheelset``, flanging through the table's contact-mode
+condition) and the unbalanced lateral force m·g·φ_d at each body's c.g. The Jacobian is
+exact (the contact blocks from ``solver.curving.tangents``). Newton's method with the
+App. H step cap and line search, scipy's MINPACK hybrj on the same Jacobian as a fallback,
+continuation in curvature from tangent track (``solver.curving.truck``'s scheme).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.optimize import root
+
+from solver.assembly.bodies import POSE
+from solver.assembly.model import VehicleModel
+from solver.curving.analysis import power_balance_error
+from solver.curving.smoothing import smooth_clip, smooth_clip_slope
+from solver.curving.track import Curve
+from solver.curving.truck import (
+    ANGLE_SCALE,
+    BREAKAWAY_SMOOTHING,
+    LATERAL_STEP,
+    LENGTH_SCALE,
+    NEWTON_TOLERANCE,
+    CurvingConvergenceError,
+)
+from solver.curving.wheelset import WheelsetContactModel, WheelsetState, evaluate, jacobian
+from solver.spec.vehicle import GRAVITY
+
+Array = NDArray[np.float64]
+TRANSLATIONS = ("longitudinal", "lateral", "vertical")
+
+
+@dataclass(frozen=True)
+class Breakaway:
+    """An element of the model whose force is limited to ±``limit`` (N or N·m): the
+    secondary yaw breakaway torque of MIT Fig. H.7, rounded over BREAKAWAY_SMOOTHING."""
+
+    element: str
+    limit: float
+
+
+@dataclass(frozen=True)
+class CurvingState:
+    """A solved equilibrium: coordinates (track-relative, SI) and every wheelset's contact,
+    in the order of the model's contacts (the first is the lead wheelset)."""
+
+    coordinates: dict[str, float]
+    wheelsets: tuple[WheelsetState, ...]
+    residual: float
+    continuation_steps: int
+    power_balance_error: float
+
+    @property
+    def flanging_wheel_work(self) -> float:
+        """Work of the lead wheelset's outer (left) wheel, N·m/m (F-32)."""
+        return float(self.wheelsets[0].patches.work[0].sum())
+
+    @property
+    def total_work(self) -> float:
+        return float(sum(w.patches.work.sum() for w in self.wheelsets))
+
+    @property
+    def lead_angle_of_attack(self) -> float:
+        return self.wheelsets[0].yaw
+
+    def l_over_v(self, wheelset: int = 0, side: int = 0) -> float:
+        """|F_y|/F_z of one wheel (side 0 left, 1 right)."""
+        force = self.wheelsets[wheelset].patches.force[side].sum(axis=0)
+        return float(abs(force[1]) / force[2])
+
+
+def load_shift(model: VehicleModel, cant_deficiency: float, contact_half_distance: float
+               ) -> float:
+    """ΔV per wheel of the cant-deficiency overturning moment Σ m_b·g·φ_d·h_b shared equally
+    by the wheelsets, 2a apart (the App. H-18..H-24 reading of ``solver.curving.analysis``
+    over the model's bodies), N."""
+    moment = sum(GRAVITY * cant_deficiency * body.inertia.get("lateral", 0.0) * body.height
+                 for body in model.bodies if "lateral" in body.dofs)
+    return moment / len(model.contacts) / (2 * contact_half_distance)
+
+
+class AssembledCurving:
+    """The curving equations of ``model`` on ``curve`` (``direction`` +1: curving right,
+    as App. H; -1 the mirror curve); ``contact`` the wheelset contact model (the same for
+    every wheelset: table, creep law, wheel loads)."""
+
+    def __init__(self, model: VehicleModel, contact: WheelsetContactModel, curve: Curve,
+                 direction: int = 1, breakaways: Sequence[Breakaway] = (),
+                 extra_forces: Mapping[str, float] | None = None):
+        self.model, self.contact, self.curve = model, contact, curve
+        self.curvature = direction / curve.radius
+        self.breakaways = {b.element: b.limit for b in breakaways}
+        n, self.per = len(model.dofs), contact.unknowns
+        self.n = n
+        self.size = n + self.per * len(model.contacts)
+        self._wheelset_dofs = [(model.dofs.index(f"{c.wheelset}.lateral"),
+                                model.dofs.index(f"{c.wheelset}.yaw")) for c in model.contacts]
+        self._external = self._unbalanced(direction * curve.cant_deficiency)
+        for name, force in (extra_forces or {}).items():
+            self._external[model.dofs.index(name)] += force
+        self._scales, self._rows = self._scalings()
+
+    @cached_property
+    def geometry(self) -> Array:
+        """g of the module docstring: q_absolute = q + κ g."""
+        g = np.zeros(self.n)
+        for body in self.model.bodies:
+            x, y = body.location
+            for coordinate, value in (("lateral", -x * x / 2), ("yaw", -x),
+                                      ("longitudinal", y * x)):
+                if coordinate in body.dofs:
+                    g[self.model.dofs.index(body.dof(coordinate))] = value
+        return g
+
+    @cached_property
+    def _linear(self) -> tuple[Array, Array, Array, Array]:
+        """K of the linear elements; rows, stiffnesses and limits of the breakaways."""
+        springs = [e for e in self.model.elements if e.stiffness]
+        unknown = set(self.breakaways) - {e.name for e in springs}
+        if unknown:
+            raise ValueError(f"breakaway elements not in the model: {sorted(unknown)}")
+        linear = [e for e in springs if e.name not in self.breakaways]
+        limited = [e for e in springs if e.name in self.breakaways]
+        rows = self.model.rows([e.spring_deflection for e in linear])
+        stiffness = rows.T @ (np.array([e.stiffness for e in linear])[:, None] * rows)
+        limited_rows = self.model.rows([e.spring_deflection for e in limited]).reshape(
+            len(limited), self.n)
+        return (stiffness, limited_rows, np.array([e.stiffness for e in limited]),
+                np.array([self.breakaways[e.name] for e in limited]))
+
+    def _unbalanced(self, cant_deficiency: float) -> Array:
+        """Generalised force of m_b·g·φ_d along y at each body's c.g."""
+        force = np.zeros(self.n)
+        lateral = POSE.index("lateral")
+        for body in self.model.bodies:
+            mass = body.inertia.get("lateral", 0.0)
+            force += self.model.motions[body.name][lateral] * mass * GRAVITY * cant_deficiency
+        return force
+
+    def _scalings(self) -> tuple[Array, Array]:
+        """Variable scales (lengths 1 mm, angles 1 mrad, loads the static wheel load) and
+        equation scales (forces by the wheel load, moments by load × 1 m)."""
+        load = self.contact.load_scale
+        scales, rows = np.empty(self.size), np.empty(self.size)
+        for i, name in enumerate(self.model.dofs):
+            translation = name.rsplit(".", 1)[1] in TRANSLATIONS
+            scales[i] = LENGTH_SCALE if translation else ANGLE_SCALE
+            rows[i] = 1 / load
+        own = [load, load, 1.0, 1.0, ANGLE_SCALE] + [LENGTH_SCALE] * (self.per - 5)
+        scales[self.n:] = np.tile(own, len(self.model.contacts))
+        rows[self.n:] = 1.0
+        return scales, rows
+
+    def _contact_slice(self, w: int) -> slice:
+        return slice(self.n + w * self.per, self.n + (w + 1) * self.per)
+
+    def residual_and_jacobian(self, x: Array, curvature: float) -> tuple[Array, Array]:
+        """Scaled residuals at scaled unknowns x and their exact Jacobian d/dx."""
+        u = x * self._scales
+        q = u[:self.n]
+        stiffness, limited_rows, limited_k, limits = self._linear
+        absolute = q + curvature * self.geometry
+        residual = np.zeros(self.size)
+        jac = np.zeros((self.size, self.size))
+        residual[:self.n] = -stiffness @ absolute + self._external
+        jac[:self.n, :self.n] = -stiffness
+        if limits.size:
+            stretch = limited_k * (limited_rows @ absolute)
+            widths = BREAKAWAY_SMOOTHING * np.maximum(limits, 1.0)
+            force = np.array([smooth_clip(v, -t, t, h)
+                              for v, t, h in zip(stretch, limits, widths)])
+            slope = np.array([smooth_clip_slope(v, -t, t, h)
+                              for v, t, h in zip(stretch, limits, widths)])
+            residual[:self.n] -= limited_rows.T @ force
+            jac[:self.n, :self.n] -= limited_rows.T @ ((slope * limited_k)[:, None]
+                                                       * limited_rows)
+        for w, (iy, ipsi) in enumerate(self._wheelset_dofs):
+            own = self._contact_slice(w)
+            out, block = jacobian(self.contact, q[iy], q[ipsi], u[own], curvature)
+            index = np.r_[iy, ipsi, np.arange(own.start, own.stop)]
+            residual[index] += out
+            jac[np.ix_(index, index)] += block
+        return residual * self._rows, jac * self._rows[:, None] * self._scales[None, :]
+
+    def initial_guess(self) -> Array:
+        """Tangent-track start: centred bodies, static wheel loads, tread contact."""
+        u = np.zeros(self.size)
+        start = [*self.contact.wheel_loads, 0.0, 0.0, 0.0] + [0.0] * (self.per - 5)
+        for w in range(len(self.model.contacts)):
+            u[self._contact_slice(w)] = start
+        result: Array = u / self._scales
+        return result
+
+    @cached_property
+    def _laterals(self) -> Array:
+        return np.array([i for i, name in enumerate(self.model.dofs)
+                         if name.endswith(".lateral")])
+
+    def _newton(self, x: Array, curvature: float, max_iterations: int = 30
+                ) -> tuple[Array, float]:
+        """Newton's method, lateral steps capped at LATERAL_STEP (scaled), backtracking
+        until the squared residual decreases (as ``solver.curving.truck_kernel.newton``)."""
+        residual, jac = self.residual_and_jacobian(x, curvature)
+        for _ in range(max_iterations):
+            if np.abs(residual).max() < NEWTON_TOLERANCE:
+                break
+            try:
+                step = np.linalg.solve(jac, -residual)
+            except np.linalg.LinAlgError:
+                break
+            lateral = np.abs(step[self._laterals]).max() if self._laterals.size else 0.0
+            if lateral > LATERAL_STEP:
+                step *= LATERAL_STEP / lateral
+            norm, fraction = residual @ residual, 1.0
+            while True:
+                trial, trial_jac = self.residual_and_jacobian(x + fraction * step, curvature)
+                if np.all(np.isfinite(trial)) and trial @ trial < (1 - 1e-4 * fraction) * norm:
+                    break
+                fraction /= 2
+                if fraction < 1e-3:
+                    return x, float(np.abs(residual).max())
+            x, residual, jac = x + fraction * step, trial, trial_jac
+        return x, float(np.abs(residual).max())
+
+    def _root(self, x: Array, curvature: float) -> tuple[Array, float]:
+        """Newton, then MINPACK hybrj on the same Jacobian if Newton stalls."""
+        solution, worst = self._newton(x, curvature)
+        if worst < NEWTON_TOLERANCE:
+            return solution, worst
+        fallback = root(lambda v: self.residual_and_jacobian(v, curvature), x, jac=True,
+                        method="hybr", options={"xtol": 1e-12})
+        fallback_worst = float(np.abs(fallback.fun).max())
+        return (fallback.x, fallback_worst) if fallback_worst < worst else (solution, worst)
+
+    def solve(self, first_step: float = 3e-3, smallest_fraction: float = 1 / 256
+              ) -> CurvingState:
+        """Continuation in |κ| from tangent track, steps of at most ``first_step`` (1/m)
+        growing by half after a success and halving after a failure; raises
+        :class:`CurvingConvergenceError` with the curvature reached if the path ends."""
+        target = self.curvature
+        x, reached, steps = self.initial_guess(), 0.0, 0
+        step = min(abs(target), first_step)
+        worst = 0.0
+        while abs(reached) < abs(target) * (1 - 1e-12):
+            trial = np.sign(target) * min(abs(target), abs(reached) + step)
+            solution, worst = self._root(x, trial)
+            if worst < NEWTON_TOLERANCE:
+                x, reached, steps = solution, trial, steps + 1
+                step *= 1.5
+                continue
+            step /= 2
+            if step < smallest_fraction * abs(target):
+                raise CurvingConvergenceError(
+                    f"no equilibrium beyond curvature {reached:.5g} 1/m towards "
+                    f"{target:.5g} 1/m (continuation step below {step:.3g} 1/m)", worst)
+        if target == 0.0:
+            x, worst = self._root(x, 0.0)
+            if worst >= NEWTON_TOLERANCE:
+                raise CurvingConvergenceError("no tangent-track equilibrium", worst)
+        return self.state(x, steps)
+
+    def state(self, x: Array, steps: int = 0) -> CurvingState:
+        """The equilibrium's coordinates and wheelset contact states at scaled x."""
+        u = x * self._scales
+        residual, _ = self.residual_and_jacobian(x, self.curvature)
+        wheelsets = tuple(
+            evaluate(self.contact, u[iy], u[ipsi], u[self._contact_slice(w)],
+                     self.curvature)[0]
+            for w, (iy, ipsi) in enumerate(self._wheelset_dofs))
+        return CurvingState(
+            coordinates=dict(zip(self.model.dofs, u[:self.n].tolist())),
+            wheelsets=wheelsets, residual=float(np.abs(residual).max()),
+            continuation_steps=steps,
+            power_balance_error=power_balance_error(wheelsets, self.curvature,
+                                                    self.contact.drive_torque))
