@@ -35,7 +35,9 @@ from scipy.optimize import root
 
 from solver.assembly.bodies import POSE
 from solver.assembly.model import VehicleModel
-from solver.curving.analysis import power_balance_error
+from solver.contact.tables import pair_constraints
+from solver.curving.analysis import hertz_coefficient_set, power_balance_error
+from solver.curving.contact import ContactArrays
 from solver.curving.smoothing import smooth_clip, smooth_clip_slope
 from solver.curving.track import Curve
 from solver.curving.truck import (
@@ -100,6 +102,22 @@ def load_shift(model: VehicleModel, cant_deficiency: float, contact_half_distanc
     moment = sum(GRAVITY * cant_deficiency * body.inertia.get("lateral", 0.0) * body.height
                  for body in model.bodies if "lateral" in body.dofs)
     return moment / len(model.contacts) / (2 * contact_half_distance)
+
+
+def profile_contact(wheel: str, rail: str, axle_load: float, shift: float = 0.0, *,
+                    friction: float, creep_fraction: float = 1.0,
+                    rail_stiffness: float | None = None) -> WheelsetContactModel:
+    """The wheelset contact model of a built-in (or file) profile pair on its default track
+    layout: constraint table, Kalker coefficients of the Hertz ellipses at the static wheel
+    load, wheel loads axle_load/2 ± ``shift`` (left outer on a right-hand curve), rigid
+    rails unless ``rail_stiffness`` (N/m per rail)."""
+    table = pair_constraints(wheel, rail)
+    return WheelsetContactModel(
+        table=table,
+        coefficients=hertz_coefficient_set(wheel, rail, table, axle_load / 2, creep_fraction),
+        friction=friction, wheel_loads=axle_load / 2 + np.array([shift, -shift]),
+        drive_torque=0.0, rail_stiffness=rail_stiffness,
+        switch_excursion=table.flange_contact_displacement(), arrays=ContactArrays.of(table))
 
 
 class AssembledCurving:
@@ -177,6 +195,22 @@ class AssembledCurving:
     def _contact_slice(self, w: int) -> slice:
         return slice(self.n + w * self.per, self.n + (w + 1) * self.per)
 
+    @cached_property
+    def _blocks(self) -> list[tuple[int, int, slice, Array, tuple[Array, Array]]]:
+        """Per wheelset: its (y, ψ) positions, its own unknowns and the rows/columns of
+        its contact block in the residual and the Jacobian."""
+        blocks = []
+        for w, (iy, ipsi) in enumerate(self._wheelset_dofs):
+            own = self._contact_slice(w)
+            index = np.r_[iy, ipsi, np.arange(own.start, own.stop)]
+            blocks.append((iy, ipsi, own, index, np.ix_(index, index)))
+        return blocks
+
+    @cached_property
+    def _jacobian_scales(self) -> Array:
+        result: Array = self._rows[:, None] * self._scales[None, :]
+        return result
+
     def residual_and_jacobian(self, x: Array, curvature: float) -> tuple[Array, Array]:
         """Scaled residuals at scaled unknowns x and their exact Jacobian d/dx."""
         u = x * self._scales
@@ -185,25 +219,20 @@ class AssembledCurving:
         absolute = q + curvature * self.geometry
         residual = np.zeros(self.size)
         jac = np.zeros((self.size, self.size))
-        residual[:self.n] = -stiffness @ absolute + self._external
+        residual[:self.n] = self._external - stiffness @ absolute
         jac[:self.n, :self.n] = -stiffness
-        if limits.size:
-            stretch = limited_k * (limited_rows @ absolute)
-            widths = BREAKAWAY_SMOOTHING * np.maximum(limits, 1.0)
-            force = np.array([smooth_clip(v, -t, t, h)
-                              for v, t, h in zip(stretch, limits, widths)])
-            slope = np.array([smooth_clip_slope(v, -t, t, h)
-                              for v, t, h in zip(stretch, limits, widths)])
-            residual[:self.n] -= limited_rows.T @ force
-            jac[:self.n, :self.n] -= limited_rows.T @ ((slope * limited_k)[:, None]
-                                                       * limited_rows)
-        for w, (iy, ipsi) in enumerate(self._wheelset_dofs):
-            own = self._contact_slice(w)
+        for row, k, limit in zip(limited_rows, limited_k, limits):
+            stretch, width = k * (row @ absolute), BREAKAWAY_SMOOTHING * max(limit, 1.0)
+            residual[:self.n] -= row * smooth_clip(stretch, -limit, limit, width)
+            jac[:self.n, :self.n] -= (k * smooth_clip_slope(stretch, -limit, limit, width)
+                                      * np.outer(row, row))
+        for iy, ipsi, own, index, block_index in self._blocks:
             out, block = jacobian(self.contact, q[iy], q[ipsi], u[own], curvature)
-            index = np.r_[iy, ipsi, np.arange(own.start, own.stop)]
             residual[index] += out
-            jac[np.ix_(index, index)] += block
-        return residual * self._rows, jac * self._rows[:, None] * self._scales[None, :]
+            jac[block_index] += block
+        residual *= self._rows
+        jac *= self._jacobian_scales
+        return residual, jac
 
     def initial_guess(self) -> Array:
         """Tangent-track start: centred bodies, static wheel loads, tread contact."""
@@ -216,8 +245,10 @@ class AssembledCurving:
 
     @cached_property
     def _laterals(self) -> Array:
-        return np.array([i for i, name in enumerate(self.model.dofs)
-                         if name.endswith(".lateral")])
+        """Positions of the wheelsets' lateral displacements: the coordinates whose Newton
+        step is capped (the tread's linear response overshoots the flange); the other
+        bodies' offsets (a carbody's chord offset κl²/2 is ~0.1 m) are not."""
+        return np.array([iy for iy, _ in self._wheelset_dofs], dtype=int)
 
     def _newton(self, x: Array, curvature: float, max_iterations: int = 30
                 ) -> tuple[Array, float]:
@@ -231,13 +262,14 @@ class AssembledCurving:
                 step = np.linalg.solve(jac, -residual)
             except np.linalg.LinAlgError:
                 break
-            lateral = np.abs(step[self._laterals]).max() if self._laterals.size else 0.0
+            lateral = np.abs(step[self._laterals]).max()
             if lateral > LATERAL_STEP:
                 step *= LATERAL_STEP / lateral
             norm, fraction = residual @ residual, 1.0
             while True:
                 trial, trial_jac = self.residual_and_jacobian(x + fraction * step, curvature)
-                if np.all(np.isfinite(trial)) and trial @ trial < (1 - 1e-4 * fraction) * norm:
+                trial_norm = trial @ trial
+                if np.isfinite(trial_norm) and trial_norm < (1 - 1e-4 * fraction) * norm:
                     break
                 fraction /= 2
                 if fraction < 1e-3:

@@ -52,22 +52,30 @@ def creep_coefficient_set(spec: VehicleSpec, table: ConstraintTable) -> CreepCoe
     needs the profile pair (a contact table has no curvatures).
     """
     wr = spec.wheel_rail
-    shape = table.rolling_radius.shape
-    if wr.creep_coefficient_source == "table":
-        def field(name: str) -> np.ndarray:
-            values = np.array([getattr(wr.tread, name), getattr(wr.flange, name)])
-            return np.broadcast_to(values, shape).copy()
-    else:
+    if wr.creep_coefficient_source == "hertz":
         if not wr.wheel_profile or not wr.rail_profile:
             raise SpecError([("wheel_rail.creep_coefficient_source",
                               "'hertz' needs wheel_rail.wheel_profile and rail_profile")])
-        profiles = pair_table(wr.wheel_profile, wr.rail_profile)
-        hertz = patches(profiles, table.y, wr.nominal_normal_load).creep
+        return hertz_coefficient_set(wr.wheel_profile, wr.rail_profile, table,
+                                     wr.nominal_normal_load, wr.creep_fraction)
+    shape = table.rolling_radius.shape
 
-        def field(name: str) -> np.ndarray:
-            return _fill_missing(table.y, getattr(hertz, name))
-    f11, f12, f22, f33 = (wr.creep_fraction * field(n) for n in ("f11", "f12", "f22", "f33"))
+    def field(name: str) -> np.ndarray:
+        values = np.array([getattr(wr.tread, name), getattr(wr.flange, name)])
+        return wr.creep_fraction * np.broadcast_to(values, shape)
+    f11, f12, f22, f33 = (field(n) for n in ("f11", "f12", "f22", "f33"))
     return CreepCoefficientSet(f11, f12, f22, f33, nominal_load=wr.nominal_normal_load)
+
+
+def hertz_coefficient_set(wheel: str, rail: str, table: ConstraintTable, nominal_load: float,
+                          creep_fraction: float = 1.0) -> CreepCoefficientSet:
+    """Kalker's coefficients (× ``creep_fraction``) of each patch's Hertz ellipse at
+    ``nominal_load`` (N) over the table's y grid, for the built-in or file profile pair;
+    regions without a patch take the nearest y that has one."""
+    hertz = patches(pair_table(wheel, rail), table.y, nominal_load).creep
+    f11, f12, f22, f33 = (creep_fraction * _fill_missing(table.y, getattr(hertz, n))
+                          for n in ("f11", "f12", "f22", "f33"))
+    return CreepCoefficientSet(f11, f12, f22, f33, nominal_load=nominal_load)
 
 
 def _fill_missing(y: np.ndarray, values: np.ndarray) -> np.ndarray:

@@ -1,0 +1,88 @@
+"""The assembled curving cases of tests/assembly/test_curving*.py, docs/validation.md
+("Curving of the assembled vehicle model") and benchmarks/assembly_curving.py: each family's
+assembled model with its contact model and breakaway elements on a curve.
+
+The MIT truck runs as its App. H half-vehicle reduction on the rebuilt MIT new-wheel table
+(``solver.assembly.mit.half_vehicle``); the locomotives and Garg's freight car run as whole
+vehicles on S1002/UIC60 (1:40, 1435 mm) with Kalker's coefficients of the Hertz ellipses at
+the static wheel load and friction 0.3 (the specs carry linearised wheel/rail data only).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Any
+
+from solver import presets
+from solver.assembly import locomotive, mit, three_piece
+from solver.assembly.curving import (
+    AssembledCurving,
+    Breakaway,
+    CurvingState,
+    load_shift,
+    profile_contact,
+)
+from solver.assembly.model import VehicleModel
+from solver.curving.analysis import contact_model
+from solver.curving.track import Curve, curve
+from tests.curving.mit_chapter4 import LBF_PER_FT, geometry_overrides
+
+FRICTION = 0.3
+MIT_PRESET = "mit-conventional-new-loaded"
+FAMILIES = ("mit", "locomotive-4axle", "locomotive-6axle", "freight-three-piece")
+
+
+def mit_spec(preset: str = MIT_PRESET, overrides: dict[str, Any] | None = None) -> Any:
+    """A Chapter 4 spec on its rebuilt table (k_px 5.0e5 lb/ft unless overridden)."""
+    return presets.load(preset).with_overrides(
+        {"primary.longitudinal_stiffness": 5.0e5 * LBF_PER_FT,
+         **geometry_overrides(preset, "rebuilt"), **(overrides or {})},
+        hold_damping_ratio=True)
+
+
+@dataclass(frozen=True)
+class FamilyCase:
+    """One family with spec overrides: its assembled model and curving equations."""
+
+    family: str
+    overrides: tuple[tuple[str, Any], ...] = ()
+
+    def spec(self) -> Any:
+        if self.family == "mit":
+            return mit_spec(overrides=dict(self.overrides))
+        return presets.load(self.family).with_overrides(dict(self.overrides))
+
+    def model(self, spec: Any) -> VehicleModel:
+        if self.family == "mit":
+            return mit.half_vehicle(spec, "front")
+        if self.family.startswith("locomotive"):
+            return locomotive.locomotive(spec)
+        return three_piece.freight_car(spec)
+
+    def equations(self, condition: Curve, direction: int = 1) -> AssembledCurving:
+        spec = self.spec()
+        model = self.model(spec)
+        if self.family == "mit":
+            contact = contact_model(spec, condition)
+            breakaways = [Breakaway("truck.secondary_yaw", spec.secondary.yaw_breakaway_torque)]
+        else:
+            shift = load_shift(model, condition.cant_deficiency,
+                               spec.wheelset.contact_half_distance)
+            contact = profile_contact("s1002", "uic60", spec.axle_load, shift,
+                                      friction=FRICTION)
+            breakaways = []
+        if direction < 0:  # the outer wheel is the right one
+            contact = replace(contact, wheel_loads=contact.wheel_loads[::-1].copy())
+        return AssembledCurving(model, contact, condition, direction, breakaways)
+
+    def solve(self, radius: float, cant_deficiency: float = 0.0,
+              direction: int = 1) -> CurvingState:
+        return self.equations(condition(radius, cant_deficiency), direction).solve()
+
+
+def condition(radius: float, cant_deficiency: float = 0.0) -> Curve:
+    """A curve of ``radius`` (m; math.inf: tangent track) at ``cant_deficiency`` (rad)."""
+    if math.isinf(radius):
+        return Curve(math.inf, cant_deficiency, 20.0)
+    return curve(radius=radius, cant_deficiency=cant_deficiency)

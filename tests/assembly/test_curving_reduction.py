@@ -1,0 +1,72 @@
+"""The MIT App. H truck curving model as a reduction of the assembled vehicle model: on the
+same inputs the assembled half vehicle (``solver.assembly.mit.half_vehicle`` with the
+secondary yaw breakaway) reproduces ``solver.curving.truck.TruckCurving`` within 0.5 % for
+the Chapter 4 cells (Tables 4.2-4.5, new and Heumann wheels) and the Table 4.1 values."""
+
+from __future__ import annotations
+
+import pytest
+
+from solver.assembly import mit
+from solver.assembly.curving import AssembledCurving, Breakaway
+from solver.curving.analysis import contact_model
+from solver.curving.track import curve
+from solver.curving.truck import TruckCurving
+from tests.curving.mit_chapter4 import FLEXIBLE_RAIL, TABLES, table_cases
+from tests.assembly.curving_cases import mit_spec
+
+TOLERANCE = 5e-3
+
+
+def _pair(preset: str, overrides: dict, degree: float, truck: str = "front"):
+    spec = mit_spec(preset, overrides)
+    condition = curve(degree_of_curve=degree)
+    contact = contact_model(spec, condition)
+    sign = 1 if truck == "front" else -1
+    app_h = TruckCurving(spec, condition, sign, contact).solve()
+    assembled = AssembledCurving(
+        mit.half_vehicle(spec, truck), contact, condition,
+        breakaways=[Breakaway("truck.secondary_yaw", spec.secondary.yaw_breakaway_torque)]
+    ).solve()
+    return app_h, assembled
+
+
+def _close(value: float, reference: float, scale: float) -> None:
+    assert abs(value - reference) <= TOLERANCE * max(abs(reference), scale)
+
+
+CELLS = [pytest.param(c.preset, c.overrides, c.degree, id=c.label) for c in table_cases()]
+
+
+@pytest.mark.parametrize(("preset", "overrides", "degree"), CELLS)
+def test_chapter4_cells(preset: str, overrides: dict, degree: float) -> None:
+    app_h, assembled = _pair(preset, overrides, degree)
+    lead, lead_assembled = app_h.wheelsets[0], assembled.wheelsets[0]
+    _close(assembled.flanging_wheel_work, float(lead.patches.work[0].sum()), 1.0)
+    _close(assembled.total_work, float(sum(w.patches.work.sum() for w in app_h.wheelsets)), 1.0)
+    for w, w_assembled in zip(app_h.wheelsets, assembled.wheelsets):
+        _close(w_assembled.yaw, w.yaw, 1e-5)
+        _close(w_assembled.lateral, w.lateral, 1e-5)
+
+
+@pytest.mark.parametrize("flexible", [False, True], ids=["rigid", "flexible"])
+@pytest.mark.parametrize("truck", ["front", "rear"])
+def test_table_4_1(flexible: bool, truck: str) -> None:
+    """Table 4.1's quantities (positions, rail displacements, wheel forces, work) on the
+    conventional truck at 10°, both trucks."""
+    overrides = {"wheel_rail.rail_lateral_stiffness": FLEXIBLE_RAIL} if flexible else {}
+    app_h, assembled = _pair("mit-conventional-new-loaded", {**TABLES["4.2"][1], **overrides},
+                             10, truck)
+    for w, w_assembled in zip(app_h.wheelsets, assembled.wheelsets):
+        _close(w_assembled.lateral, w.lateral, 1e-5)
+        _close(w_assembled.yaw, w.yaw, 1e-5)
+        for side in (0, 1):
+            _close(float(w_assembled.rail_displacement[side]), float(w.rail_displacement[side]),
+                   1e-6)
+            force, force_assembled = (s.patches.force[side].sum(axis=0) for s in (w, w_assembled))
+            _close(float(force_assembled[1]), float(force[1]), 100.0)
+            _close(float(w_assembled.patches.work[side].sum()), float(w.patches.work[side].sum()),
+                   1.0)
+    # the truck's lateral is measured from the local track, App. H's from the chord: κb²/2
+    b, kappa = mit_spec().truck.half_wheelbase, curve(degree_of_curve=10).curvature
+    _close(assembled.coordinates["truck.lateral"] + kappa * b * b / 2, app_h.truck_lateral, 1e-5)
