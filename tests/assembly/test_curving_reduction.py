@@ -12,8 +12,8 @@ from solver.assembly.curving import AssembledCurving, Breakaway
 from solver.curving.analysis import contact_model
 from solver.curving.track import curve
 from solver.curving.truck import TruckCurving
-from tests.curving.mit_chapter4 import FLEXIBLE_RAIL, TABLES, table_cases
 from tests.assembly.curving_cases import mit_spec
+from tests.curving.mit_chapter4 import FLEXIBLE_RAIL, TABLES, table_cases
 
 TOLERANCE = 5e-3
 
@@ -41,7 +41,7 @@ CELLS = [pytest.param(c.preset, c.overrides, c.degree, id=c.label) for c in tabl
 @pytest.mark.parametrize(("preset", "overrides", "degree"), CELLS)
 def test_chapter4_cells(preset: str, overrides: dict, degree: float) -> None:
     app_h, assembled = _pair(preset, overrides, degree)
-    lead, lead_assembled = app_h.wheelsets[0], assembled.wheelsets[0]
+    lead = app_h.wheelsets[0]
     _close(assembled.flanging_wheel_work, float(lead.patches.work[0].sum()), 1.0)
     _close(assembled.total_work, float(sum(w.patches.work.sum() for w in app_h.wheelsets)), 1.0)
     for w, w_assembled in zip(app_h.wheelsets, assembled.wheelsets):
