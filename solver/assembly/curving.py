@@ -28,6 +28,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -53,6 +54,9 @@ from solver.spec.vehicle import GRAVITY
 
 Array = NDArray[np.float64]
 TRANSLATIONS = ("longitudinal", "lateral", "vertical")
+POLISH_TOLERANCE = 1e-13
+"""Largest scaled residual the final Newton steps aim at (round-off permitting): the power
+balance of the result is then good to ~1e-11."""
 
 
 @dataclass(frozen=True)
@@ -196,7 +200,7 @@ class AssembledCurving:
         return slice(self.n + w * self.per, self.n + (w + 1) * self.per)
 
     @cached_property
-    def _blocks(self) -> list[tuple[int, int, slice, Array, tuple[Array, Array]]]:
+    def _blocks(self) -> list[tuple[int, int, slice, NDArray[np.intp], tuple[Any, ...]]]:
         """Per wheelset: its (y, ψ) positions, its own unknowns and the rows/columns of
         its contact block in the residual and the Jacobian."""
         blocks = []
@@ -250,13 +254,25 @@ class AssembledCurving:
         bodies' offsets (a carbody's chord offset κl²/2 is ~0.1 m) are not."""
         return np.array([iy for iy, _ in self._wheelset_dofs], dtype=int)
 
-    def _newton(self, x: Array, curvature: float, max_iterations: int = 30
-                ) -> tuple[Array, float]:
+    @cached_property
+    def _table_reach(self) -> float:
+        """Largest wheelset excursion the contact table covers, m."""
+        return float(np.abs(self.contact.table.y).max())
+
+    def _on_table(self, x: Array) -> bool:
+        """Every wheelset within the contact table (beyond it the tables are extrapolated:
+        a wheel off its rail, not an equilibrium)."""
+        lateral = x[self._laterals] * self._scales[self._laterals]
+        return bool(np.abs(lateral).max() < self._table_reach)
+
+    def _newton(self, x: Array, curvature: float, max_iterations: int = 30,
+                tolerance: float = NEWTON_TOLERANCE) -> tuple[Array, float]:
         """Newton's method, lateral steps capped at LATERAL_STEP (scaled), backtracking
-        until the squared residual decreases (as ``solver.curving.truck_kernel.newton``)."""
+        until the squared residual decreases with every wheelset on its table (as
+        ``solver.curving.truck_kernel.newton``)."""
         residual, jac = self.residual_and_jacobian(x, curvature)
         for _ in range(max_iterations):
-            if np.abs(residual).max() < NEWTON_TOLERANCE:
+            if np.abs(residual).max() < tolerance:
                 break
             try:
                 step = np.linalg.solve(jac, -residual)
@@ -269,7 +285,8 @@ class AssembledCurving:
             while True:
                 trial, trial_jac = self.residual_and_jacobian(x + fraction * step, curvature)
                 trial_norm = trial @ trial
-                if np.isfinite(trial_norm) and trial_norm < (1 - 1e-4 * fraction) * norm:
+                if (np.isfinite(trial_norm) and trial_norm < (1 - 1e-4 * fraction) * norm
+                        and self._on_table(x + fraction * step)):
                     break
                 fraction /= 2
                 if fraction < 1e-3:
@@ -285,7 +302,9 @@ class AssembledCurving:
         fallback = root(lambda v: self.residual_and_jacobian(v, curvature), x, jac=True,
                         method="hybr", options={"xtol": 1e-12})
         fallback_worst = float(np.abs(fallback.fun).max())
-        return (fallback.x, fallback_worst) if fallback_worst < worst else (solution, worst)
+        if fallback_worst < worst and self._on_table(fallback.x):
+            return fallback.x, fallback_worst
+        return solution, worst
 
     def solve(self, first_step: float = 3e-3, smallest_fraction: float = 1 / 256
               ) -> CurvingState:
@@ -312,6 +331,7 @@ class AssembledCurving:
             x, worst = self._root(x, 0.0)
             if worst >= NEWTON_TOLERANCE:
                 raise CurvingConvergenceError("no tangent-track equilibrium", worst)
+        x, _ = self._newton(x, target, max_iterations=2, tolerance=POLISH_TOLERANCE)
         return self.state(x, steps)
 
     def state(self, x: Array, steps: int = 0) -> CurvingState:

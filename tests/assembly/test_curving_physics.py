@@ -1,0 +1,121 @@
+"""Physics every assembled curving equilibrium must obey, for each family
+(tests/assembly/curving_cases.py): mirror symmetry of the two curve directions, tangent
+track at zero curvature, the power balance F-33, the radial-steering limit and the growth
+of the work with curvature and with the primary longitudinal stiffness."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from solver.assembly import Body
+from tests.assembly.curving_cases import FAMILIES, FamilyCase, condition
+
+FLANGING = 300.0
+"""Radius of the flanging curve of the checks, m."""
+
+
+def _mirror_names(case: FamilyCase) -> dict[str, str]:
+    """Each coordinate's counterpart on the mirror image: the body at (x, -y)."""
+    bodies = case.model(case.spec()).bodies
+
+    def kind(body: Body) -> tuple[str, tuple[str, ...]]:
+        return body.name.rstrip("0123456789"), body.dofs
+
+    by_place = {(b.location, kind(b)): b.name for b in bodies}
+    mirror = {}
+    for body in bodies:
+        x, y = body.location
+        image = by_place[((x, -y), kind(body))]
+        for name in body.dof_names():
+            mirror[name] = name.replace(body.name, image, 1)
+    return mirror
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_mirror_symmetry(family: str) -> None:
+    """The left-hand curve is the mirror image: lateral, roll and yaw change sign,
+    longitudinal displacements move to the mirrored body, the wheels swap."""
+    case = FamilyCase(family)
+    right, left = (case.solve(FLANGING, 0.05, direction) for direction in (1, -1))
+    for name, mirrored_name in _mirror_names(case).items():
+        value, mirrored = right.coordinates[name], left.coordinates[mirrored_name]
+        expected = value if name.endswith(".longitudinal") else -value
+        assert mirrored == pytest.approx(expected, abs=1e-9, rel=1e-6), name
+    for w_right, w_left in zip(right.wheelsets, left.wheelsets):
+        np.testing.assert_allclose(w_left.patches.work[::-1], w_right.patches.work,
+                                   rtol=1e-6, atol=1e-9)
+        np.testing.assert_allclose(w_left.flange_share[::-1], w_right.flange_share,
+                                   atol=1e-9)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_zero_curvature_is_tangent_track(family: str) -> None:
+    """κ = 0 without cant deficiency is centred running on tangent track: every body
+    centred, static wheel loads on the treads, left and right wheels alike (the spin
+    creepage of the coned treads still does work); a very large radius approaches it."""
+    case = FamilyCase(family)
+    equations = case.equations(condition(math.inf))
+    tangent = equations.solve()
+    assert max(abs(v) for v in tangent.coordinates.values()) < 1e-12
+    for w in tangent.wheelsets:
+        np.testing.assert_allclose(w.patches.force[:, :, 2].sum(axis=1),
+                                   equations.contact.wheel_loads, rtol=1e-9)
+        np.testing.assert_allclose(w.flange_share, 0.0, atol=1e-6)  # smoothed corner
+        assert w.patches.work[0].sum() == pytest.approx(w.patches.work[1].sum(), rel=1e-9)
+    nearly = case.solve(1e7)
+    assert max(abs(v) for v in nearly.coordinates.values()) < 1e-4
+    assert nearly.total_work == pytest.approx(tangent.total_work, rel=1e-3)
+
+
+@pytest.mark.parametrize("cant_deficiency", [0.0, 0.1])
+@pytest.mark.parametrize("radius", [600.0, 300.0])
+@pytest.mark.parametrize("family", FAMILIES)
+def test_power_balance(family: str, radius: float, cant_deficiency: float) -> None:
+    """Σ patch work = the external power per unit distance (F-33) to 1e-9."""
+    state = FamilyCase(family).solve(radius, cant_deficiency)
+    assert state.power_balance_error <= 1e-9
+    assert state.residual < 1e-9
+
+
+SOFT_YAW = {
+    "mit": {"primary.longitudinal_stiffness": 1.0, "secondary.yaw_stiffness": 1.0},
+    "locomotive-4axle": {"primary.longitudinal_stiffness": 1.0},
+    "locomotive-6axle": {"primary.longitudinal_stiffness": 1.0,
+                         "primary.lateral_stiffness": 1.0e3},
+    "freight-three-piece": {"primary.longitudinal_stiffness": 1.0,
+                            "primary.yaw_stiffness": 1.0},
+}
+"""Wheelsets free to yaw in their frames (the six-axle truck's middle axle also free
+laterally: three axles cannot all sit on one frame's line at their pure-rolling offsets)."""
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_radial_steering_limit(family: str) -> None:
+    """With no yaw restraint each wheelset steers towards the radial position on a tread
+    curve: its angle of attack falls to a few % of a rigid wheelset's b/R (it does not
+    vanish: at its pure-rolling offset the contact-angle difference pushes it back, and
+    only a lateral creep force, ψ ≈ k_grav·y/(2 f11), balances that), far below the stiff
+    truck's lead angle."""
+    radius = 3000.0
+    stiff = FamilyCase(family).solve(radius)
+    soft_case = FamilyCase(family, tuple(SOFT_YAW[family].items()))
+    soft = soft_case.solve(radius)
+    geometric = soft_case.spec().truck.half_wheelbase / radius
+    assert abs(stiff.lead_angle_of_attack) > 0.2 * geometric
+    for w in soft.wheelsets:
+        assert abs(w.yaw) <= 0.06 * geometric
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_work_grows_with_curvature_and_longitudinal_stiffness(family: str) -> None:
+    works = [FamilyCase(family).solve(r).flanging_wheel_work for r in (1000.0, 600.0, 300.0,
+                                                                      200.0)]
+    assert np.all(np.diff(works) > 0)
+    spec = FamilyCase(family).spec()
+    kpx = spec.primary.longitudinal_stiffness
+    stiffer = [FamilyCase(family, (("primary.longitudinal_stiffness", f * kpx),)
+                          ).solve(FLANGING).flanging_wheel_work for f in (0.5, 1.0, 2.0)]
+    assert np.all(np.diff(stiffer) > 0)
