@@ -55,8 +55,9 @@ from solver.spec.vehicle import GRAVITY
 Array = NDArray[np.float64]
 TRANSLATIONS = ("longitudinal", "lateral", "vertical")
 POLISH_TOLERANCE = 1e-13
-"""Largest scaled residual the final Newton steps aim at (round-off permitting): the power
-balance of the result is then good to ~1e-11."""
+"""Largest scaled residual Newton aims at on the last continuation step (round-off
+permitting; NEWTON_TOLERANCE is enough to accept it): the power balance F-33 of the result
+is then good to ~1e-11."""
 
 
 @dataclass(frozen=True)
@@ -294,9 +295,11 @@ class AssembledCurving:
             x, residual, jac = x + fraction * step, trial, trial_jac
         return x, float(np.abs(residual).max())
 
-    def _root(self, x: Array, curvature: float) -> tuple[Array, float]:
-        """Newton, then MINPACK hybrj on the same Jacobian if Newton stalls."""
-        solution, worst = self._newton(x, curvature)
+    def _root(self, x: Array, curvature: float, tolerance: float = NEWTON_TOLERANCE
+              ) -> tuple[Array, float]:
+        """Newton (aiming at ``tolerance``), then MINPACK hybrj on the same Jacobian if
+        Newton stalls above NEWTON_TOLERANCE."""
+        solution, worst = self._newton(x, curvature, tolerance=tolerance)
         if worst < NEWTON_TOLERANCE:
             return solution, worst
         fallback = root(lambda v: self.residual_and_jacobian(v, curvature), x, jac=True,
@@ -317,7 +320,9 @@ class AssembledCurving:
         worst = 0.0
         while abs(reached) < abs(target) * (1 - 1e-12):
             trial = np.sign(target) * min(abs(target), abs(reached) + step)
-            solution, worst = self._root(x, trial)
+            final = trial == target
+            solution, worst = self._root(x, trial, POLISH_TOLERANCE if final else
+                                         NEWTON_TOLERANCE)
             if worst < NEWTON_TOLERANCE:
                 x, reached, steps = solution, trial, steps + 1
                 step *= 1.5
@@ -328,23 +333,25 @@ class AssembledCurving:
                     f"no equilibrium beyond curvature {reached:.5g} 1/m towards "
                     f"{target:.5g} 1/m (continuation step below {step:.3g} 1/m)", worst)
         if target == 0.0:
-            x, worst = self._root(x, 0.0)
+            x, worst = self._root(x, 0.0, POLISH_TOLERANCE)
             if worst >= NEWTON_TOLERANCE:
                 raise CurvingConvergenceError("no tangent-track equilibrium", worst)
-        x, _ = self._newton(x, target, max_iterations=2, tolerance=POLISH_TOLERANCE)
-        return self.state(x, steps)
+        return self.state(x, steps, worst)
 
-    def state(self, x: Array, steps: int = 0) -> CurvingState:
-        """The equilibrium's coordinates and wheelset contact states at scaled x."""
+    def state(self, x: Array, steps: int = 0, residual: float | None = None
+              ) -> CurvingState:
+        """The equilibrium's coordinates and wheelset contact states at scaled x
+        (``residual``: its largest scaled residual, if known)."""
         u = x * self._scales
-        residual, _ = self.residual_and_jacobian(x, self.curvature)
+        if residual is None:
+            residual = float(np.abs(self.residual_and_jacobian(x, self.curvature)[0]).max())
         wheelsets = tuple(
             evaluate(self.contact, u[iy], u[ipsi], u[self._contact_slice(w)],
                      self.curvature)[0]
             for w, (iy, ipsi) in enumerate(self._wheelset_dofs))
         return CurvingState(
             coordinates=dict(zip(self.model.dofs, u[:self.n].tolist())),
-            wheelsets=wheelsets, residual=float(np.abs(residual).max()),
+            wheelsets=wheelsets, residual=residual,
             continuation_steps=steps,
             power_balance_error=power_balance_error(wheelsets, self.curvature,
                                                     self.contact.drive_torque))
