@@ -86,3 +86,40 @@ def condition(radius: float, cant_deficiency: float = 0.0) -> Curve:
     if math.isinf(radius):
         return Curve(math.inf, cant_deficiency, 20.0)
     return curve(radius=radius, cant_deficiency=cant_deficiency)
+
+
+VALIDATION_FAMILIES = ("locomotive-4axle", "locomotive-6axle", "freight-three-piece")
+VALIDATION_CURVES = ((600.0, 0.0), (600.0, 0.1), (300.0, 0.0), (300.0, 0.1))
+
+
+def warp_angles(state: CurvingState) -> list[float]:
+    """Per three-piece truck the bolster's yaw relative to its side frames, rad: ψ_bolster -
+    (y_lead - y_trail)/(2b) (the side frames yaw with the wheelsets' chord; the curve's
+    -κx of both cancels in the difference)."""
+    b = presets.load("freight-three-piece").truck.half_wheelbase
+    q = state.coordinates
+    return [q[f"bolster{t}.yaw"] - (q[f"wheelset{2 * t - 1}.lateral"]
+                                    - q[f"wheelset{2 * t}.lateral"]) / (2 * b) for t in (1, 2)]
+
+
+def validation_table() -> str:
+    """The markdown table of docs/validation.md, "Curving of the assembled vehicle model"."""
+    lines = ["| vehicle | R (m) | φ_d (rad) | flanging-wheel work (N·m/m) | lead L/V | "
+             "lead AoA (mrad) | lead y (mm) | per wheelset: y (mm) / AoA (mrad) | extra |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for family in VALIDATION_FAMILIES:
+        for radius, cant in VALIDATION_CURVES:
+            state = FamilyCase(family).solve(radius, cant)
+            per = ", ".join(f"{w.lateral * 1e3:.1f}/{w.yaw * 1e3:.2f}" for w in state.wheelsets)
+            extra = (", ".join(f"warp {w * 1e3:.2f} mrad" for w in warp_angles(state))
+                     if family.startswith("freight") else
+                     f"carbody roll {state.coordinates['carbody.roll'] * 1e3:.1f} mrad")
+            lines.append(
+                f"| {family} | {radius:.0f} | {cant:.1f} | {state.flanging_wheel_work:.0f} | "
+                f"{state.l_over_v():.3f} | {state.lead_angle_of_attack * 1e3:.2f} | "
+                f"{state.wheelsets[0].lateral * 1e3:.2f} | {per} | {extra} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(validation_table())
