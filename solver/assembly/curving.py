@@ -35,11 +35,11 @@ from numpy.typing import NDArray
 from scipy.optimize import root
 
 from solver.assembly.bodies import POSE
+from solver.assembly.curving_kernel import equations, newton_step
 from solver.assembly.model import VehicleModel
 from solver.contact.tables import pair_constraints
 from solver.curving.analysis import hertz_coefficient_set, power_balance_error
 from solver.curving.contact import ContactArrays
-from solver.curving.smoothing import smooth_clip, smooth_clip_slope
 from solver.curving.track import Curve
 from solver.curving.truck import (
     ANGLE_SCALE,
@@ -49,7 +49,7 @@ from solver.curving.truck import (
     NEWTON_TOLERANCE,
     CurvingConvergenceError,
 )
-from solver.curving.wheelset import WheelsetContactModel, WheelsetState, evaluate, jacobian
+from solver.curving.wheelset import WheelsetContactModel, WheelsetState, evaluate
 from solver.spec.vehicle import GRAVITY
 
 Array = NDArray[np.float64]
@@ -201,42 +201,22 @@ class AssembledCurving:
         return slice(self.n + w * self.per, self.n + (w + 1) * self.per)
 
     @cached_property
-    def _blocks(self) -> list[tuple[int, int, slice, NDArray[np.intp], tuple[Any, ...]]]:
-        """Per wheelset: its (y, ψ) positions, its own unknowns and the rows/columns of
-        its contact block in the residual and the Jacobian."""
-        blocks = []
-        for w, (iy, ipsi) in enumerate(self._wheelset_dofs):
-            own = self._contact_slice(w)
-            index = np.r_[iy, ipsi, np.arange(own.start, own.stop)]
-            blocks.append((iy, ipsi, own, index, np.ix_(index, index)))
-        return blocks
-
-    @cached_property
-    def _jacobian_scales(self) -> Array:
-        result: Array = self._rows[:, None] * self._scales[None, :]
-        return result
+    def _data(self) -> tuple[Any, ...]:
+        """The fixed data of the compiled equations (``curving_kernel.FIELDS``)."""
+        stiffness, limited_rows, limited_k, limits = self._linear
+        lateral, yaw = (np.array(column, dtype=np.int64)
+                        for column in zip(*self._wheelset_dofs))
+        return (self._scales, self._rows, self._rows[:, None] * self._scales[None, :],
+                np.ascontiguousarray(stiffness), self.geometry, self._external,
+                np.ascontiguousarray(limited_rows), limited_k, limits,
+                BREAKAWAY_SMOOTHING * np.maximum(limits, 1.0), lateral, yaw, self.per)
 
     def residual_and_jacobian(self, x: Array, curvature: float) -> tuple[Array, Array]:
-        """Scaled residuals at scaled unknowns x and their exact Jacobian d/dx."""
-        u = x * self._scales
-        q = u[:self.n]
-        stiffness, limited_rows, limited_k, limits = self._linear
-        absolute = q + curvature * self.geometry
-        residual = np.zeros(self.size)
-        jac = np.zeros((self.size, self.size))
-        residual[:self.n] = self._external - stiffness @ absolute
-        jac[:self.n, :self.n] = -stiffness
-        for row, k, limit in zip(limited_rows, limited_k, limits):
-            stretch, width = k * (row @ absolute), BREAKAWAY_SMOOTHING * max(limit, 1.0)
-            residual[:self.n] -= row * smooth_clip(stretch, -limit, limit, width)
-            jac[:self.n, :self.n] -= (k * smooth_clip_slope(stretch, -limit, limit, width)
-                                      * np.outer(row, row))
-        for iy, ipsi, own, index, block_index in self._blocks:
-            out, block = jacobian(self.contact, q[iy], q[ipsi], u[own], curvature)
-            residual[index] += out
-            jac[block_index] += block
-        residual *= self._rows
-        jac *= self._jacobian_scales
+        """Scaled residuals at scaled unknowns x and their exact Jacobian d/dx, one compiled
+        call (``solver.assembly.curving_kernel``)."""
+        residual, jac = np.empty(self.size), np.empty((self.size, self.size))
+        equations(self.contact.kernel, self._data,
+                  np.ascontiguousarray(x, dtype=float), float(curvature), residual, jac)
         return residual, jac
 
     def initial_guess(self) -> Array:
@@ -276,7 +256,7 @@ class AssembledCurving:
             if np.abs(residual).max() < tolerance:
                 break
             try:
-                step = np.linalg.solve(jac, -residual)
+                step = newton_step(jac, residual)
             except np.linalg.LinAlgError:
                 break
             lateral = np.abs(step[self._laterals]).max()
