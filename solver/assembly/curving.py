@@ -18,9 +18,11 @@ elements of :class:`Breakaway` (a spring whose force is limited to ±T_b, MIT Fi
 the wheel/rail force and yaw moment of each wheelset from its contact table and creep law
 (App. F, G: ``solver.curving.wheelset``, flanging through the table's contact-mode
 condition) and the unbalanced lateral force m·g·φ_d at each body's c.g. The Jacobian is
-exact (the contact blocks from ``solver.curving.tangents``). Newton's method with the
-App. H step cap and line search, scipy's MINPACK hybrj on the same Jacobian as a fallback,
-continuation in curvature from tangent track (``solver.curving.truck``'s scheme).
+exact (the contact blocks from ``solver.curving.tangents``); residual and Jacobian are one
+compiled call (``solver.assembly.curving_kernel``). Newton's method with the App. H step
+cap on the wheelsets and line search, scipy's MINPACK hybrj on the same Jacobian as a
+fallback, continuation in curvature from tangent track (``solver.curving.truck``'s
+scheme); iterates with a wheelset beyond its contact table are rejected.
 """
 
 from __future__ import annotations

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from solver.assembly import Body
+from solver.curving import CurvingConvergenceError
 from tests.assembly.curving_cases import FAMILIES, FamilyCase, condition
 
 FLANGING = 300.0
@@ -119,3 +120,12 @@ def test_work_grows_with_curvature_and_longitudinal_stiffness(family: str) -> No
     stiffer = [FamilyCase(family, (("primary.longitudinal_stiffness", f * kpx),)
                           ).solve(FLANGING).flanging_wheel_work for f in (0.5, 1.0, 2.0)]
     assert np.all(np.diff(stiffer) > 0)
+
+
+def test_no_equilibrium_is_reported() -> None:
+    """A half carbody held laterally by nothing under an unbalanced force has no
+    equilibrium: the solve raises with the curvature reached, not a silent result."""
+    case = FamilyCase("mit", (("secondary.lateral_stiffness", 0.0),
+                              ("interaxle.shear_stiffness", 0.0)))
+    with pytest.raises(CurvingConvergenceError, match="no equilibrium beyond curvature"):
+        case.solve(FLANGING, 0.1)
