@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import cast
 
@@ -52,25 +53,33 @@ def creep_coefficient_set(spec: VehicleSpec, table: ConstraintTable) -> CreepCoe
     needs a profile pair (a contact table has no curvatures).
     """
     wr = spec.wheel_rail
-    shape = table.rolling_radius.shape
-    if wr.creep_coefficient_source == "table":
-        def field(name: str) -> np.ndarray:
-            values = np.array([getattr(wr.tread, name), getattr(wr.flange, name)])
-            return np.broadcast_to(values, shape).copy()
-    else:
+    if wr.creep_coefficient_source == "hertz":
         pair = ((wr.geometry.wheel, wr.geometry.rail) if isinstance(wr.geometry, ProfilePair)
                 else (wr.wheel_profile, wr.rail_profile))
         if not pair[0] or not pair[1]:
             raise SpecError([("wheel_rail.creep_coefficient_source",
                               "'hertz' needs a profile pair (wheel_rail.wheel_profile and "
                               "rail_profile, or wheel_rail.geometry of source 'profiles')")])
-        profiles = pair_table(pair[0], pair[1])
-        hertz = patches(profiles, table.y, wr.nominal_normal_load).creep
+        return hertz_coefficient_set(pair[0], pair[1], table, wr.nominal_normal_load,
+                                     wr.creep_fraction)
+    shape = table.rolling_radius.shape
 
-        def field(name: str) -> np.ndarray:
-            return _fill_missing(table.y, getattr(hertz, name))
-    f11, f12, f22, f33 = (wr.creep_fraction * field(n) for n in ("f11", "f12", "f22", "f33"))
+    def field(name: str) -> np.ndarray:
+        values = np.array([getattr(wr.tread, name), getattr(wr.flange, name)])
+        return wr.creep_fraction * np.broadcast_to(values, shape)
+    f11, f12, f22, f33 = (field(n) for n in ("f11", "f12", "f22", "f33"))
     return CreepCoefficientSet(f11, f12, f22, f33, nominal_load=wr.nominal_normal_load)
+
+
+def hertz_coefficient_set(wheel: str, rail: str, table: ConstraintTable, nominal_load: float,
+                          creep_fraction: float = 1.0) -> CreepCoefficientSet:
+    """Kalker's coefficients (× ``creep_fraction``) of each patch's Hertz ellipse at
+    ``nominal_load`` (N) over the table's y grid, for the built-in or file profile pair;
+    regions without a patch take the nearest y that has one."""
+    hertz = patches(pair_table(wheel, rail), table.y, nominal_load).creep
+    f11, f12, f22, f33 = (creep_fraction * _fill_missing(table.y, getattr(hertz, n))
+                          for n in ("f11", "f12", "f22", "f33"))
+    return CreepCoefficientSet(f11, f12, f22, f33, nominal_load=nominal_load)
 
 
 def _fill_missing(y: np.ndarray, values: np.ndarray) -> np.ndarray:
@@ -267,7 +276,7 @@ def _truck_result(spec: VehicleSpec, condition: Curve, position: str,
         truck_lateral=state.truck_lateral, truck_yaw=state.truck_yaw,
         secondary_yaw_torque=state.secondary_torque,
         wheelsets=wheelsets, wheels=wheels,
-        power_balance_error=_power_balance_error(state, kappa, drive_torque),
+        power_balance_error=power_balance_error(state.wheelsets, kappa, drive_torque),
         continuation_steps=state.continuation_steps,
     )
 
@@ -318,10 +327,12 @@ def _contact_type(load_share: np.ndarray, angle: np.ndarray) -> ContactType:
     return "flange" if load_share[1] > load_share[0] else "tread"
 
 
-def _power_balance_error(state: TruckState, curvature: float, drive_torque: float) -> float:
-    """F-33 per wheelset: work = F_x,ext(1 + κy) - κ M_z,ext + T_d·Ω/V, Ω/V = (1+β)/r0."""
+def power_balance_error(wheelsets: Sequence[WheelsetState], curvature: float,
+                        drive_torque: float) -> float:
+    """Relative error of F-33 summed over ``wheelsets``: work = F_x,ext(1 + κy) - κ M_z,ext
+    + T_d·Ω/V per wheelset, Ω/V = (1+β)/r0."""
     work, external = 0.0, 0.0
-    for w in state.wheelsets:
+    for w in wheelsets:
         work += w.patches.work.sum()
         external += (-w.force[0] * (1 + curvature * w.lateral) + curvature * w.moment[2]
                      + drive_torque * (1 + w.spin) / w.nominal_radius)

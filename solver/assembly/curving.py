@@ -1,0 +1,339 @@
+"""Steady-state curving as the equilibrium of an assembled vehicle model (issue 26).
+
+Coordinates q are the model's own ones measured from the curved track: each body's lateral
+offset from the track centre line at its c.g., its yaw from the local tangent (a
+wheelset's angle of attack), its longitudinal displacement from the radial position. On a
+curve of signed curvature κ the suspension sees the bodies' absolute displacements in the
+frame of the vehicle centre's tangent, q + κ·g with, per body at (x_b, y_b) (App. H.1.1's
+convention: curving to the right for κ > 0, the left rail outer):
+    lateral  -x_b²/2,   yaw  -x_b,   longitudinal  y_b·x_b
+(the local tangent at x_b is turned by -κ x_b and the centre line is offset by -κ x_b²/2;
+each wheelset's radial yaw relative to its frame, -κ a_x, is the difference of two such
+terms). The equilibrium of every coordinate and every wheelset's contact unknowns
+(``solver.curving.wheelset``: wheel loads, flange shares, spin, rails) is
+    -K (q + κ g) + Σ_breakaway + Q_contact(q, c; κ) + Q_unbalanced = 0,
+    r_w(q, c; κ) = 0 per wheelset,
+with K the assembled linear elements (their steering offsets included), the breakaway
+elements of :class:`Breakaway` (a spring whose force is limited to ±T_b, MIT Fig. H.7),
+the wheel/rail force and yaw moment of each wheelset from its contact table and creep law
+(App. F, G: ``solver.curving.wheelset``, flanging through the table's contact-mode
+condition) and the unbalanced lateral force m·g·φ_d at each body's c.g. The Jacobian is
+exact (the contact blocks from ``solver.curving.tangents``); residual and Jacobian are one
+compiled call (``solver.assembly.curving_kernel``). Newton's method with the App. H step
+cap on the wheelsets and line search, scipy's MINPACK hybrj on the same Jacobian as a
+fallback, continuation in curvature from tangent track (``solver.curving.truck``'s
+scheme); iterates with a wheelset beyond its contact table are rejected.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.optimize import root
+
+from solver.assembly.bodies import POSE
+from solver.assembly.curving_kernel import equations, newton_step
+from solver.assembly.model import VehicleModel
+from solver.contact.tables import pair_constraints
+from solver.curving.analysis import hertz_coefficient_set, power_balance_error
+from solver.curving.contact import ContactArrays
+from solver.curving.track import Curve
+from solver.curving.truck import (
+    ANGLE_SCALE,
+    BREAKAWAY_SMOOTHING,
+    LATERAL_STEP,
+    LENGTH_SCALE,
+    NEWTON_TOLERANCE,
+    CurvingConvergenceError,
+)
+from solver.curving.wheelset import WheelsetContactModel, WheelsetState, evaluate
+from solver.spec.vehicle import GRAVITY
+
+Array = NDArray[np.float64]
+TRANSLATIONS = ("longitudinal", "lateral", "vertical")
+POLISH_TOLERANCE = 1e-13
+"""Largest scaled residual Newton aims at on the last continuation step (round-off
+permitting; NEWTON_TOLERANCE is enough to accept it): the power balance F-33 of the result
+is then good to ~1e-11."""
+
+
+@dataclass(frozen=True)
+class Breakaway:
+    """An element of the model whose force is limited to ±``limit`` (N or N·m): the
+    secondary yaw breakaway torque of MIT Fig. H.7, rounded over BREAKAWAY_SMOOTHING."""
+
+    element: str
+    limit: float
+
+
+@dataclass(frozen=True)
+class CurvingState:
+    """A solved equilibrium: coordinates (track-relative, SI) and every wheelset's contact,
+    in the order of the model's contacts (the first is the lead wheelset)."""
+
+    coordinates: dict[str, float]
+    wheelsets: tuple[WheelsetState, ...]
+    residual: float
+    continuation_steps: int
+    power_balance_error: float
+
+    @property
+    def flanging_wheel_work(self) -> float:
+        """Work of the lead wheelset's outer (left) wheel, N·m/m (F-32)."""
+        return float(self.wheelsets[0].patches.work[0].sum())
+
+    @property
+    def total_work(self) -> float:
+        return float(sum(w.patches.work.sum() for w in self.wheelsets))
+
+    @property
+    def lead_angle_of_attack(self) -> float:
+        return self.wheelsets[0].yaw
+
+    def l_over_v(self, wheelset: int = 0, side: int = 0) -> float:
+        """|F_y|/F_z of one wheel (side 0 left, 1 right)."""
+        force = self.wheelsets[wheelset].patches.force[side].sum(axis=0)
+        return float(abs(force[1]) / force[2])
+
+
+def load_shift(model: VehicleModel, cant_deficiency: float, contact_half_distance: float
+               ) -> float:
+    """ΔV per wheel of the cant-deficiency overturning moment Σ m_b·g·φ_d·h_b shared equally
+    by the wheelsets, 2a apart (the App. H-18..H-24 reading of ``solver.curving.analysis``
+    over the model's bodies), N."""
+    moment = sum(GRAVITY * cant_deficiency * body.inertia.get("lateral", 0.0) * body.height
+                 for body in model.bodies if "lateral" in body.dofs)
+    return moment / len(model.contacts) / (2 * contact_half_distance)
+
+
+def profile_contact(wheel: str, rail: str, axle_load: float, shift: float = 0.0, *,
+                    friction: float, creep_fraction: float = 1.0,
+                    rail_stiffness: float | None = None) -> WheelsetContactModel:
+    """The wheelset contact model of a built-in (or file) profile pair on its default track
+    layout: constraint table, Kalker coefficients of the Hertz ellipses at the static wheel
+    load, wheel loads axle_load/2 ± ``shift`` (left outer on a right-hand curve), rigid
+    rails unless ``rail_stiffness`` (N/m per rail)."""
+    table = pair_constraints(wheel, rail)
+    return WheelsetContactModel(
+        table=table,
+        coefficients=hertz_coefficient_set(wheel, rail, table, axle_load / 2, creep_fraction),
+        friction=friction, wheel_loads=axle_load / 2 + np.array([shift, -shift]),
+        drive_torque=0.0, rail_stiffness=rail_stiffness,
+        switch_excursion=table.flange_contact_displacement(), arrays=ContactArrays.of(table))
+
+
+class AssembledCurving:
+    """The curving equations of ``model`` on ``curve`` (``direction`` +1: curving right,
+    as App. H; -1 the mirror curve); ``contact`` the wheelset contact model (the same for
+    every wheelset: table, creep law, wheel loads)."""
+
+    def __init__(self, model: VehicleModel, contact: WheelsetContactModel, curve: Curve,
+                 direction: int = 1, breakaways: Sequence[Breakaway] = (),
+                 extra_forces: Mapping[str, float] | None = None):
+        self.model, self.contact, self.curve = model, contact, curve
+        self.curvature = direction / curve.radius
+        self.breakaways = {b.element: b.limit for b in breakaways}
+        n, self.per = len(model.dofs), contact.unknowns
+        self.n = n
+        self.size = n + self.per * len(model.contacts)
+        self._wheelset_dofs = [(model.dofs.index(f"{c.wheelset}.lateral"),
+                                model.dofs.index(f"{c.wheelset}.yaw")) for c in model.contacts]
+        self._external = self._unbalanced(direction * curve.cant_deficiency)
+        for name, force in (extra_forces or {}).items():
+            self._external[model.dofs.index(name)] += force
+        self._scales, self._rows = self._scalings()
+
+    @cached_property
+    def geometry(self) -> Array:
+        """g of the module docstring: q_absolute = q + κ g."""
+        g = np.zeros(self.n)
+        for body in self.model.bodies:
+            x, y = body.location
+            for coordinate, value in (("lateral", -x * x / 2), ("yaw", -x),
+                                      ("longitudinal", y * x)):
+                if coordinate in body.dofs:
+                    g[self.model.dofs.index(body.dof(coordinate))] = value
+        return g
+
+    @cached_property
+    def _linear(self) -> tuple[Array, Array, Array, Array]:
+        """K of the linear elements; rows, stiffnesses and limits of the breakaways."""
+        springs = [e for e in self.model.elements if e.stiffness]
+        unknown = set(self.breakaways) - {e.name for e in springs}
+        if unknown:
+            raise ValueError(f"breakaway elements not in the model: {sorted(unknown)}")
+        linear = [e for e in springs if e.name not in self.breakaways]
+        limited = [e for e in springs if e.name in self.breakaways]
+        rows = self.model.rows([e.spring_deflection for e in linear])
+        stiffness = rows.T @ (np.array([e.stiffness for e in linear])[:, None] * rows)
+        limited_rows = self.model.rows([e.spring_deflection for e in limited]).reshape(
+            len(limited), self.n)
+        return (stiffness, limited_rows, np.array([e.stiffness for e in limited]),
+                np.array([self.breakaways[e.name] for e in limited]))
+
+    def _unbalanced(self, cant_deficiency: float) -> Array:
+        """Generalised force of m_b·g·φ_d along y at each body's c.g."""
+        force = np.zeros(self.n)
+        lateral = POSE.index("lateral")
+        for body in self.model.bodies:
+            mass = body.inertia.get("lateral", 0.0)
+            force += self.model.motions[body.name][lateral] * mass * GRAVITY * cant_deficiency
+        return force
+
+    def _scalings(self) -> tuple[Array, Array]:
+        """Variable scales (lengths 1 mm, angles 1 mrad, loads the static wheel load) and
+        equation scales (forces by the wheel load, moments by load × 1 m)."""
+        load = self.contact.load_scale
+        scales, rows = np.empty(self.size), np.empty(self.size)
+        for i, name in enumerate(self.model.dofs):
+            translation = name.rsplit(".", 1)[1] in TRANSLATIONS
+            scales[i] = LENGTH_SCALE if translation else ANGLE_SCALE
+            rows[i] = 1 / load
+        own = [load, load, 1.0, 1.0, ANGLE_SCALE] + [LENGTH_SCALE] * (self.per - 5)
+        scales[self.n:] = np.tile(own, len(self.model.contacts))
+        rows[self.n:] = 1.0
+        return scales, rows
+
+    def _contact_slice(self, w: int) -> slice:
+        return slice(self.n + w * self.per, self.n + (w + 1) * self.per)
+
+    @cached_property
+    def _data(self) -> tuple[Any, ...]:
+        """The fixed data of the compiled equations (``curving_kernel.FIELDS``)."""
+        stiffness, limited_rows, limited_k, limits = self._linear
+        lateral, yaw = (np.array(column, dtype=np.int64)
+                        for column in zip(*self._wheelset_dofs))
+        return (self._scales, self._rows, self._rows[:, None] * self._scales[None, :],
+                np.ascontiguousarray(stiffness), self.geometry, self._external,
+                np.ascontiguousarray(limited_rows), limited_k, limits,
+                BREAKAWAY_SMOOTHING * np.maximum(limits, 1.0), lateral, yaw, self.per)
+
+    def residual_and_jacobian(self, x: Array, curvature: float) -> tuple[Array, Array]:
+        """Scaled residuals at scaled unknowns x and their exact Jacobian d/dx, one compiled
+        call (``solver.assembly.curving_kernel``)."""
+        residual, jac = np.empty(self.size), np.empty((self.size, self.size))
+        equations(self.contact.kernel, self._data,
+                  np.ascontiguousarray(x, dtype=float), float(curvature), residual, jac)
+        return residual, jac
+
+    def initial_guess(self) -> Array:
+        """Tangent-track start: centred bodies, static wheel loads, tread contact."""
+        u = np.zeros(self.size)
+        start = [*self.contact.wheel_loads, 0.0, 0.0, 0.0] + [0.0] * (self.per - 5)
+        for w in range(len(self.model.contacts)):
+            u[self._contact_slice(w)] = start
+        result: Array = u / self._scales
+        return result
+
+    @cached_property
+    def _laterals(self) -> Array:
+        """Positions of the wheelsets' lateral displacements: the coordinates whose Newton
+        step is capped (the tread's linear response overshoots the flange); the other
+        bodies' offsets (a carbody's chord offset κl²/2 is ~0.1 m) are not."""
+        return np.array([iy for iy, _ in self._wheelset_dofs], dtype=int)
+
+    @cached_property
+    def _table_reach(self) -> float:
+        """Largest wheelset excursion the contact table covers, m."""
+        return float(np.abs(self.contact.table.y).max())
+
+    def _on_table(self, x: Array) -> bool:
+        """Every wheelset within the contact table (beyond it the tables are extrapolated:
+        a wheel off its rail, not an equilibrium)."""
+        lateral = x[self._laterals] * self._scales[self._laterals]
+        return bool(np.abs(lateral).max() < self._table_reach)
+
+    def _newton(self, x: Array, curvature: float, max_iterations: int = 30,
+                tolerance: float = NEWTON_TOLERANCE) -> tuple[Array, float]:
+        """Newton's method, lateral steps capped at LATERAL_STEP (scaled), backtracking
+        until the squared residual decreases with every wheelset on its table (as
+        ``solver.curving.truck_kernel.newton``)."""
+        residual, jac = self.residual_and_jacobian(x, curvature)
+        for _ in range(max_iterations):
+            if np.abs(residual).max() < tolerance:
+                break
+            try:
+                step = newton_step(jac, residual)
+            except np.linalg.LinAlgError:
+                break
+            lateral = np.abs(step[self._laterals]).max()
+            if lateral > LATERAL_STEP:
+                step *= LATERAL_STEP / lateral
+            norm, fraction = residual @ residual, 1.0
+            while True:
+                trial, trial_jac = self.residual_and_jacobian(x + fraction * step, curvature)
+                trial_norm = trial @ trial
+                if (np.isfinite(trial_norm) and trial_norm < (1 - 1e-4 * fraction) * norm
+                        and self._on_table(x + fraction * step)):
+                    break
+                fraction /= 2
+                if fraction < 1e-3:
+                    return x, float(np.abs(residual).max())
+            x, residual, jac = x + fraction * step, trial, trial_jac
+        return x, float(np.abs(residual).max())
+
+    def _root(self, x: Array, curvature: float, tolerance: float = NEWTON_TOLERANCE
+              ) -> tuple[Array, float]:
+        """Newton (aiming at ``tolerance``), then MINPACK hybrj on the same Jacobian if
+        Newton stalls above NEWTON_TOLERANCE."""
+        solution, worst = self._newton(x, curvature, tolerance=tolerance)
+        if worst < NEWTON_TOLERANCE:
+            return solution, worst
+        fallback = root(lambda v: self.residual_and_jacobian(v, curvature), x, jac=True,
+                        method="hybr", options={"xtol": 1e-12})
+        fallback_worst = float(np.abs(fallback.fun).max())
+        if fallback_worst < worst and self._on_table(fallback.x):
+            return fallback.x, fallback_worst
+        return solution, worst
+
+    def solve(self, first_step: float = 3e-3, smallest_fraction: float = 1 / 256
+              ) -> CurvingState:
+        """Continuation in |κ| from tangent track, steps of at most ``first_step`` (1/m)
+        growing by half after a success and halving after a failure; raises
+        :class:`CurvingConvergenceError` with the curvature reached if the path ends."""
+        target = self.curvature
+        x, reached, steps = self.initial_guess(), 0.0, 0
+        step = min(abs(target), first_step)
+        worst = 0.0
+        while abs(reached) < abs(target) * (1 - 1e-12):
+            trial = np.sign(target) * min(abs(target), abs(reached) + step)
+            final = trial == target
+            solution, worst = self._root(x, trial, POLISH_TOLERANCE if final else
+                                         NEWTON_TOLERANCE)
+            if worst < NEWTON_TOLERANCE:
+                x, reached, steps = solution, trial, steps + 1
+                step *= 1.5
+                continue
+            step /= 2
+            if step < smallest_fraction * abs(target):
+                raise CurvingConvergenceError(
+                    f"no equilibrium beyond curvature {reached:.5g} 1/m towards "
+                    f"{target:.5g} 1/m (continuation step below {step:.3g} 1/m)", worst)
+        if target == 0.0:
+            x, worst = self._root(x, 0.0, POLISH_TOLERANCE)
+            if worst >= NEWTON_TOLERANCE:
+                raise CurvingConvergenceError("no tangent-track equilibrium", worst)
+        return self.state(x, steps, worst)
+
+    def state(self, x: Array, steps: int = 0, residual: float | None = None
+              ) -> CurvingState:
+        """The equilibrium's coordinates and wheelset contact states at scaled x
+        (``residual``: its largest scaled residual, if known)."""
+        u = x * self._scales
+        if residual is None:
+            residual = float(np.abs(self.residual_and_jacobian(x, self.curvature)[0]).max())
+        wheelsets = tuple(
+            evaluate(self.contact, u[iy], u[ipsi], u[self._contact_slice(w)],
+                     self.curvature)[0]
+            for w, (iy, ipsi) in enumerate(self._wheelset_dofs))
+        return CurvingState(
+            coordinates=dict(zip(self.model.dofs, u[:self.n].tolist())),
+            wheelsets=wheelsets, residual=residual,
+            continuation_steps=steps,
+            power_balance_error=power_balance_error(wheelsets, self.curvature,
+                                                    self.contact.drive_torque))
