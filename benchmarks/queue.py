@@ -29,7 +29,7 @@ STATS_SETTLE_S = 12.0
 """PostgreSQL 15 backends flush their table statistics within 10 s of going idle."""
 
 
-def _exit(proc, timeout: float) -> int:  # type: ignore[no-untyped-def]
+def _exit(proc, timeout: float) -> int:
     deadline = time.monotonic() + timeout
     while proc.poll() is None:
         if time.monotonic() > deadline:

@@ -26,7 +26,7 @@ unknowns per wheelset."""
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def equations(kernel, data, x, curvature, residual, jac):  # type: ignore[no-untyped-def]
+def equations(kernel, data, x, curvature, residual, jac):
     """Scaled residuals at scaled unknowns x into ``residual``, d(residual)/dx into ``jac``."""
     (scales, rows, jacobian_scales, stiffness, geometry, external, limited_rows,
      limited_stiffness, limits, widths, wheelset_lateral, wheelset_yaw, per) = data
@@ -55,7 +55,7 @@ def equations(kernel, data, x, curvature, residual, jac):  # type: ignore[no-unt
         index[0], index[1] = wheelset_lateral[w], wheelset_yaw[w]
         for k in range(per):
             index[2 + k] = start + k
-        _jacobian(*kernel, u[index[0]], u[index[1]], u[start:start + per].copy(),  # type: ignore[call-arg]
+        _jacobian(*kernel, u[index[0]], u[index[1]], u[start:start + per].copy(),  # type: ignore[call-arg]  # mypy sees numba's Dispatcher.__call__ without *args
                   curvature, out, block)
         for a in range(size):
             residual[index[a]] += out[a]
@@ -67,7 +67,7 @@ def equations(kernel, data, x, curvature, residual, jac):  # type: ignore[no-unt
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
-def newton_step(jac, residual):  # type: ignore[no-untyped-def]
+def newton_step(jac, residual):
     """The Newton step -J⁻¹r (LAPACK gesv without numpy's per-call overhead); raises
     numpy.linalg.LinAlgError if J is singular."""
     return np.linalg.solve(jac, -residual)
