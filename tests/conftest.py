@@ -9,6 +9,9 @@ The full reason stays in the test (``pytest.mark.xfail(reason=...)``) and in ``-
 (setup, call and teardown, of the test process and of the child processes it waited for).
 On a machine that others share, wall-clock ``--durations`` grows with the load; CPU time
 stays what the test costs. A live server's CPU is counted at the teardown that stops it.
+
+``solver_results`` (session) computes an expensive deterministic solver call once per
+``pytest`` run, whichever xdist worker asks first (tests/session_cache.py).
 """
 
 from __future__ import annotations
@@ -18,10 +21,22 @@ from collections.abc import Generator
 
 import pytest
 
+from tests.session_cache import SessionCache
+
 MIN_WIDTH = 120
 """Characters per line at least (CI's output has no terminal, whose width pytest takes as 80)."""
 CPU_KEY = "cpu_s"
 _cpu_by_test: dict[str, float] = {}
+
+
+@pytest.fixture(scope="session")
+def solver_results(tmp_path_factory: pytest.TempPathFactory) -> SessionCache:
+    """``solver_results(function, *args, **kwargs)``: that call's result, computed once per
+    run. Under xdist each worker's base temporary directory is a child of the run's, so the
+    workers share the parent; without xdist the run's own directory holds it."""
+    base = tmp_path_factory.getbasetemp()
+    shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+    return SessionCache(shared / "solver-results")
 
 
 def _fit(line: str, width: int) -> str:
