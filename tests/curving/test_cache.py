@@ -7,11 +7,13 @@ cache file (issue 10, fix c).
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from numba.core import caching
 
 pytestmark = pytest.mark.slow
 
@@ -40,10 +42,29 @@ def _cache_files(cache_dir: Path) -> set[str]:
     return {p.name for p in cache_dir.rglob("*") if p.is_file()}
 
 
+SOLVER = Path(__file__).resolve().parents[2] / "solver"
+
+
+def _seed_from_the_tree(cache_dir: Path) -> None:
+    """Copy the in-tree numba cache of solver/ (``__pycache__`` beside the sources, written
+    by other processes: ``make test``'s warm-up, earlier runs) into ``cache_dir`` in the
+    layout of ``NUMBA_CACHE_DIR`` (numba's ``<dir>_<sha1 of its path>`` per source dir)."""
+    for cached in SOLVER.rglob("__pycache__/*.nb[ci]"):
+        sources = cached.parent.parent / "any.py"
+        target = cache_dir / caching._CacheLocator.get_suitable_cache_subpath(str(sources))
+        target.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(cached, target / cached.name)
+
+
 def test_a_fresh_process_loads_the_kernel_from_the_cache(tmp_path):
+    """A process loads the four kernels from a cache that other processes wrote: the tree's,
+    copied into an empty cache directory; what it lacks (a checkout without the warm-up)
+    the first probe compiles, ~40 s. The second probe must hit all four (with the creep law
+    an argument of ``_patches`` every process missed) and write nothing."""
+    _seed_from_the_tree(tmp_path)
     first = _run(tmp_path)
     files = _cache_files(tmp_path)
-    assert first["misses"] >= 4 and files
+    assert first["hits"] + first["misses"] >= 4 and files
     second = _run(tmp_path)
     assert second == {"hits": 4, "misses": 0}
     assert _cache_files(tmp_path) == files
@@ -74,12 +95,11 @@ def test_an_edit_of_a_module_the_kernel_compiles_in_recompiles_it(tmp_path):
     """``wheelset_contact`` (solver/nonlinear/contact.py) compiles in the creep law of
     solver/creep/heuristic.py. numba stamps a cache with the defining file only, so an edit
     of the creep law left the stale machine code in use; the solver's locator stamps it with
-    every solver module it imports (solver.compiled_cache)."""
-    import shutil
-
-    shutil.copytree(Path(__file__).resolve().parents[2] / "solver", tmp_path / "solver",
-                    ignore=shutil.ignore_patterns("__pycache__"))
-    assert _run_copy(tmp_path) == {"hits": 0, "misses": 1}
+    every solver module it imports (solver.compiled_cache). The copy keeps the tree's
+    ``__pycache__``, so the first probe loads the kernel the tree compiled (or compiles it,
+    if the tree lacks it); only the edit needs a compilation."""
+    shutil.copytree(SOLVER, tmp_path / "solver")
+    _run_copy(tmp_path)
     assert _run_copy(tmp_path) == {"hits": 1, "misses": 0}
     index_files = sorted(tmp_path.rglob("contact.wheelset_contact-*.nbi"))
     callee = tmp_path / "solver" / "creep" / "heuristic.py"
