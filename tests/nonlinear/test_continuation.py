@@ -3,7 +3,9 @@
 Invariants: the model's mirror symmetry (which the half-period shooting relies on), the
 replay reproducing its logged run, the Hopf limit (period → 2π/ω_H, amplitude → 0), the
 trivial Floquet multiplier 1, the orbit residual below tolerance, and the fold against the
-ramp-down and under 1e-12 perturbations of the spec.
+ramp-down and under 1e-12 perturbations of the spec. The fold's cases that other specs or
+long runs decide are in test_continuation_tracking.py, so that pytest-xdist runs them beside
+these.
 """
 
 from types import SimpleNamespace
@@ -21,12 +23,7 @@ from solver.nonlinear import (
 )
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
-from solver.nonlinear.continuation import Attractor
-from solver.nonlinear.critical_speed import (
-    hunting_disturbance,
-    settle_on_limit_cycle,
-    track_hunting,
-)
+from solver.nonlinear.critical_speed import hunting_disturbance
 
 
 def _flanging_state(wagon, speed):
@@ -89,11 +86,6 @@ def test_orbits_converge_with_a_trivial_multiplier_of_one(near_hopf):
         assert point.stable is not None and point.flange_onsets == 0
 
 
-@pytest.fixture(scope="module")
-def preset_fold(wagon):
-    return critical_speed(wagon)
-
-
 @pytest.mark.slow
 def test_preset_folds_below_the_hopf_point_into_stable_flange_cycles(preset_fold):
     """Subcritical hunting: the branch leaves the Hopf point (44.13 m/s), grows unstable to
@@ -141,54 +133,6 @@ def test_full_period_map_closes_a_symmetric_orbit_with_the_squared_multipliers(w
     assert abs(trivial - 1.0) < 1e-3
     np.testing.assert_allclose(np.abs(full_multipliers[:6]), np.abs(half_multipliers[:6]),
                                atol=1e-5)  # 1.7e-6
-
-
-@pytest.mark.slow
-def test_secant_continuation_turns_at_a_sharp_flange_fold(wagon):
-    """C_PX 30 kN·s/m, K_PY 3.6e6 N/m: the grazing (0 → 2 flange onsets) and the fold lie
-    0.02 m/s apart (38.84 and 38.825 m/s, every orbit with a full Jacobian). The secant
-    steps of the critical-speed search crossed that corner onto the stable orbits, came back
-    along the unstable ones to the Hopf point (41.08 m/s) and returned it as a supercritical
-    critical speed; the amplitude grows along the branch, so such a reversal is a failed
-    step now (the ramp hunts down to 38.5 m/s)."""
-    result = critical_speed(wagon.with_overrides({"primary.longitudinal_damping": 30e3,
-                                                  "primary.lateral_stiffness": 3.6e6}))
-    assert result.fold_speed == pytest.approx(38.825, abs=0.05)
-    assert result.critical_speed < result.linear_critical_speed - 2.0
-
-
-@pytest.mark.slow
-def test_hunting_that_outlives_the_fold_sets_the_critical_speed(wagon):
-    """K_SY 1e6 N/m: the symmetric orbits fold at 39.85 m/s, but the hunting the ramp
-    brings from above persists down to 38.87 m/s over 32-s runs (session 7, f22 corrected;
-    with the old scaling a ramp of 32-s runs in 0.5 m/s steps from 1.15 V_H gave 38.91,
-    docs/validation.md). The critical speed is where that hunting stops, not the fold
-    (which is 0.98 m/s above it)."""
-    result = critical_speed(wagon.with_overrides({"secondary.lateral_stiffness": 1e6}))
-    assert result.method == "tracking"
-    assert result.fold_speed == pytest.approx(39.85, abs=0.05)
-    assert result.critical_speed == pytest.approx(38.87, abs=0.5)
-    assert result.critical_speed < result.fold_speed - 0.5
-    assert result.branch and not result.branch[-1].persistent
-
-
-@pytest.mark.slow
-def test_long_runs_from_above_stop_near_the_fold(wagon, preset_fold):
-    """The issue's cross-check against long-run ramps: the preset's hunting, followed down
-    from 46 m/s by 32-s runs in 0.5 m/s steps (``track_hunting``), stops within 0.5 m/s of
-    the continuation's fold (39.94 against 40.37 m/s: the ramp's attractor outlives the
-    symmetric orbit's fold, docs/validation.md), and where the critical speed's own
-    tracking from the 8-s ramp's cycles stops (39.93; session 7, f22 corrected)."""
-    run, _ = settle_on_limit_cycle(wagon, 46.0)
-    tracked = track_hunting(wagon, Attractor(run.final_state, run.final_mode, 46.0),
-                            "truck")
-    assert tracked.method == "tracking"
-    assert tracked.critical_speed == pytest.approx(preset_fold.fold_speed, abs=0.5)
-    assert tracked.critical_speed == pytest.approx(preset_fold.critical_speed, abs=0.1)
-    above = [point for point in tracked.branch if point.speed >= tracked.critical_speed]
-    below = [point for point in tracked.branch if point.speed < tracked.critical_speed]
-    assert all(point.persistent for point in above) and below
-    assert not any(point.persistent for point in below)
 
 
 def _column_by_column(run, p, period, step):
