@@ -42,17 +42,19 @@ lint: $(VENV)/.test-installed
 # The warm-up compiles the kernels once on one core while ruff and mypy run on the other
 # (else both pytest workers compile the same kernels at once). pytest-xdist on every core;
 # --dist loadfile keeps a test file on one worker, so the module-scoped live servers start
-# once per file.
+# once per file; --no-loadscope-reorder hands the files out in collection order, which
+# tests/conftest.py starts with the longest (xdist's default, most tests first, started the
+# ~390-s one-test file last).
 test: $(VENV)/.test-installed
 	@$(PY) -m solver.warmup > $(VENV)/warmup.log 2>&1 & warm=$$!; \
 	$(MAKE) --no-print-directory lint; lint=$$?; \
 	wait $$warm || { cat $(VENV)/warmup.log; exit 1; }; \
 	tail -n 1 $(VENV)/warmup.log; test $$lint -eq 0
-	$(PY) -m pytest -q -n auto --dist loadfile --durations=15
+	$(PY) -m pytest -q -n auto --dist loadfile --no-loadscope-reorder --durations=15
 
 # The unmarked tests only (no slow, no postgres): the quick loop while editing.
 test-fast: $(VENV)/.test-installed
-	$(PY) -m pytest -q -n auto --dist loadfile -m "not slow and not postgres"
+	$(PY) -m pytest -q -n auto --dist loadfile --no-loadscope-reorder -m "not slow and not postgres"
 
 # Every benchmark module in turn; a failing module is reported and the
 # others still run (exit status 1 at the end if any failed).

@@ -10,6 +10,12 @@ The full reason stays in the test (``pytest.mark.xfail(reason=...)``) and in ``-
 On a machine that others share, wall-clock ``--durations`` grows with the load; CPU time
 stays what the test costs. A live server's CPU is counted at the teardown that stops it.
 
+The files in ``LONGEST_FIRST`` are collected first, longest first, so that pytest-xdist
+(``--dist loadfile --no-loadscope-reorder``: files handed out in collection order) starts
+them at once: the longest jobs first let the two workers end together. xdist's default
+order (most tests first) started the one-test files last, among them the ≈ 390-s one, after
+which the run waited for it alone.
+
 ``solver_results`` (session) computes an expensive deterministic solver call once per
 ``pytest`` run, whichever xdist worker asks first (tests/session_cache.py).
 """
@@ -25,6 +31,16 @@ from tests.session_cache import SessionCache
 
 MIN_WIDTH = 120
 """Characters per line at least (CI's output has no terminal, whose width pytest takes as 80)."""
+LONGEST_FIRST = (
+    "tests/nonlinear/test_body_hunting.py",  # ≈ 390 s CPU (docs/benchmarks.md, test budget)
+    "tests/service/test_database_faults.py",  # ≈ 130 s with its waits
+    "tests/nonlinear/test_critical_speed.py",  # ≈ 67 s
+    "tests/nonlinear/test_continuation.py",  # ≈ 60 s
+    "tests/nonlinear/test_continuation_stiff_round_off.py",  # ≈ 60 s
+    "tests/nonlinear/test_continuation_tracking.py",  # ≈ 56 s
+    "tests/nonlinear/test_continuation_stiff.py",  # ≈ 51 s
+)
+"""Files collected before the others, in this order (the longest first)."""
 CPU_KEY = "cpu_s"
 _cpu_by_test: dict[str, float] = {}
 
@@ -37,6 +53,13 @@ def solver_results(tmp_path_factory: pytest.TempPathFactory) -> SessionCache:
     base = tmp_path_factory.getbasetemp()
     shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
     return SessionCache(shared / "solver-results")
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """The ``LONGEST_FIRST`` files ahead of the others, in its order; each file's tests kept
+    together and in order (a stable sort)."""
+    rank = {path: index for index, path in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(rank)))
 
 
 def _fit(line: str, width: int) -> str:
