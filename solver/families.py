@@ -1,20 +1,22 @@
 """The vehicle families: the one declaration of what each spec ``kind`` is and can do.
 
-A family is a spec class, its named linear models (one the default) and the analyses it
-supports. Everything else that needs to know reads it from here: ``solver.spec.spec_class``,
-``stability.analyze`` and ``critical_speeds`` (through ``solver.stability.families``), the
-HTTP vehicle union and its checks (``app/vehicles.py``), the command line's checks and the
-capability table of docs/api.md (:func:`capability_table`). Adding a family is one
-:class:`Family` entry below.
+A family is a spec class, its named linear models (one the default), its nonlinear
+hunting backend and the analyses it supports. Everything else that needs to know reads it
+from here: ``solver.spec.spec_class``, ``stability.analyze`` and ``critical_speeds`` (through
+``solver.stability.families``), ``solver.nonlinear.simulate``, ``critical_speed`` and
+``bifurcation_diagram`` (through :func:`nonlinear_backend`), the HTTP vehicle union and its
+checks (``app/vehicles.py``), the command line's checks and the capability table of
+docs/api.md (:func:`capability_table`). Adding a family is one :class:`Family` entry below.
 
-The linear-model builders import their model module when called, so looking a family up
-imports no model and nothing registers itself as a side effect of an import.
+The linear-model builders and the nonlinear backends import their model modules when
+called, so looking a family up imports no model and nothing registers itself as a side
+effect of an import.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal
 
 from solver.spec.base import SpecError, SpecModel
@@ -24,6 +26,7 @@ from solver.spec.three_piece import ThreePieceFreightCarSpec
 from solver.spec.vehicle import VehicleSpec
 
 if TYPE_CHECKING:
+    from solver.assembly.model import VehicleModel
     from solver.mechanics.system import LinearModel
     from solver.stability.wheelrail import Assumptions
 
@@ -38,6 +41,55 @@ ANALYSES: dict[Analysis, str] = {
 
 Builder = Callable[[Any, Any, "Assumptions"], "LinearModel"]
 """(spec, truck, assumptions) -> the linear model; ``truck`` matters to truck6 only."""
+Assembly = Callable[[Any, "Assumptions"], "VehicleModel"]
+"""(spec, assumptions) -> the family's assembled ``VehicleModel`` (``solver.assembly``)."""
+Strategy = Literal["continuation", "ramp"]
+"""A way to the nonlinear critical speed: continuation of the periodic orbits (shooting,
+the bifurcation diagram) or the speed ramp-down of simulations."""
+STRATEGIES: dict[Strategy, str] = {
+    "continuation": "continuation of the periodic hunting orbits by shooting (bifurcation "
+                    "diagram, folds, Floquet stability)",
+    "ramp": "speed ramp-down of time simulations (the stable branch only)",
+}
+
+
+@dataclass(frozen=True)
+class NonlinearBackend:
+    """How a family runs nonlinear hunting: its time simulation, nonlinear critical speed
+    and (where it has the continuation strategy) bifurcation diagram, with the keyword
+    arguments of ``solver.nonlinear``'s entry points of the same names."""
+
+    name: str
+    """e.g. 'wagon' (Kanoje's 42-state model) or 'assembled' (``solver.assembly``)."""
+    description: str
+    strategies: frozenset[Strategy]
+    simulate: Callable[..., Any]
+    critical_speed: Callable[..., Any]
+    """(spec, options, method) -> ``NonlinearCriticalSpeed``; ``method`` replaces
+    ``options.nonlinear_method`` when not None."""
+    bifurcation_diagram: Callable[..., Any] | None
+    """(spec, speed_range, **options) -> ``BifurcationDiagram``; None without continuation."""
+    flange_events: bool
+    """Whether its runs record flange onsets (a flange-contact patch with events) rather
+    than a flange spring."""
+
+
+class UnsupportedStrategy(SpecError):
+    """``strategy`` (e.g. continuation) is not available for ``family``'s nonlinear model
+    (a :class:`SpecError` on ``kind``); the message says what it has instead."""
+
+    def __init__(self, family: Family, strategy: Strategy, wanted: str):
+        self.family = family
+        self.strategy = strategy
+        backend = family.nonlinear
+        has = (", ".join(STRATEGIES[s] for s in STRATEGIES if s in backend.strategies)
+               if backend else "none")
+        self.message = (
+            f"{wanted} needs {STRATEGIES[strategy]}, which the {family.title} family (kind "
+            f"{family.kind!r}, nonlinear model: "
+            f"{backend.description if backend else 'none'}) does not have yet; it has: "
+            f"{has}")
+        super().__init__([("kind", self.message)])
 
 
 class UnsupportedAnalysis(SpecError):
@@ -73,10 +125,21 @@ class Family:
     """A model name, or a function of the spec that names it (e.g. by axle count)."""
     fits: Callable[[Any, str], str | None] = lambda _spec, _model: None
     """Why linear model ``model`` cannot analyse ``spec`` (None when it can)."""
+    nonlinear: NonlinearBackend | None = None
+    """Its nonlinear hunting model (with nonlinear-hunting only)."""
+    assemblies: Mapping[str, Assembly] = field(default_factory=dict)
+    """Its assembled models by configuration ("vehicle" the whole vehicle; the generic
+    truck also "truck6", the front truck): what the assembled nonlinear backend runs."""
 
     def __post_init__(self) -> None:
         if ("linear-stability" in self.analyses) != bool(self.linear_models):
             raise ValueError(f"{self.kind}: linear-stability needs linear models and only it")
+        if ("nonlinear-hunting" in self.analyses) != (self.nonlinear is not None):
+            raise ValueError(f"{self.kind}: nonlinear-hunting needs a nonlinear backend "
+                             "and only it")
+        if self.nonlinear is ASSEMBLED_HUNTING and "vehicle" not in self.assemblies:
+            raise ValueError(f"{self.kind}: the assembled nonlinear backend needs its "
+                             "'vehicle' assembly")
         if (isinstance(self.default_linear_model, str)
                 and self.default_linear_model not in self.linear_models):
             raise ValueError(f"{self.kind}: default model {self.default_linear_model!r} is "
@@ -105,6 +168,30 @@ def _vehicle15(spec: Any, _truck: Any, assumptions: Assumptions) -> LinearModel:
     return mit.vehicle15(spec, assumptions).linear_system()
 
 
+def _vehicle15_assembly(spec: Any, assumptions: Assumptions) -> VehicleModel:
+    from solver.assembly import mit
+
+    return mit.vehicle15(spec, assumptions)
+
+
+def _truck6_assembly(spec: Any, assumptions: Assumptions) -> VehicleModel:
+    from solver.assembly import mit
+
+    return mit.truck6(spec, "front", assumptions)
+
+
+def _freight25_assembly(spec: Any, assumptions: Assumptions) -> VehicleModel:
+    from solver.assembly import three_piece
+
+    return three_piece.freight_car(spec, assumptions)
+
+
+def _locomotive_assembly(spec: Any, assumptions: Assumptions) -> VehicleModel:
+    from solver.assembly import locomotive
+
+    return locomotive.locomotive(spec, assumptions)
+
+
 def _wagon42(spec: Any, _truck: Any, _assumptions: Assumptions) -> LinearModel:
     from solver.nonlinear.linear_model import freight_wagon_model
 
@@ -121,6 +208,52 @@ def _locomotive(spec: Any, _truck: Any, assumptions: Assumptions) -> LinearModel
     from solver.assembly import locomotive
 
     return locomotive.locomotive(spec, assumptions).linear_system()
+
+
+def _wagon_simulate(spec: Any, speed: float, duration: float, **options: Any) -> Any:
+    from solver.nonlinear.simulation import simulate
+
+    return simulate(spec, speed, duration, **options)
+
+
+def _wagon_critical_speed(spec: Any, options: Any, method: Strategy | None) -> Any:
+    from solver.nonlinear.critical_speed import critical_speed
+
+    return critical_speed(spec, options, method=method)
+
+
+def _wagon_bifurcation(spec: Any, speed_range: tuple[float, float] | None,
+                       **options: Any) -> Any:
+    from solver.nonlinear.continuation import bifurcation_diagram
+
+    return bifurcation_diagram(spec, speed_range, **options)
+
+
+WAGON_HUNTING = NonlinearBackend(
+    "wagon", "the 42-state wagon of Kanoje et al. (2017) with tread and flange contact "
+             "patches, rails and friction wedges (solver.nonlinear)",
+    frozenset({"continuation", "ramp"}), _wagon_simulate, _wagon_critical_speed,
+    _wagon_bifurcation, flange_events=True)
+
+
+def _assembled_simulate(spec: Any, speed: float, duration: float, **options: Any) -> Any:
+    from solver.assembly import nonlinear
+
+    return nonlinear.simulate(nonlinear.spec_vehicle(spec), speed, duration, **options)
+
+
+def _assembled_critical_speed(spec: Any, options: Any, method: Strategy | None) -> Any:
+    from solver.assembly.nonlinear_critical_speed import critical_speed
+
+    return critical_speed(spec, options, method)
+
+
+ASSEMBLED_HUNTING = NonlinearBackend(
+    "assembled", "the assembled linear model with nonlinear wheel/rail forces per wheelset "
+                 "and a flange spring (solver.assembly.nonlinear), on the spec's own "
+                 "wheel/rail geometry",
+    frozenset({"ramp"}), _assembled_simulate, _assembled_critical_speed, None,
+    flange_events=False)
 
 
 LOCOMOTIVE_MODELS = {"loco17": 2, "loco21": 3}
@@ -146,27 +279,30 @@ FAMILIES: dict[str, Family] = {f.kind: f for f in (
     Family(
         "generic-truck", "MIT generic truck", "Wormley, Hedrick, Nagurka (1984) App. C-E, H",
         VehicleSpec, "mit-conventional-new",
-        frozenset({"linear-stability", "curving"}),
-        {"truck6": _truck6, "vehicle15": _vehicle15}, "truck6"),
+        frozenset({"linear-stability", "nonlinear-hunting", "curving"}),
+        {"truck6": _truck6, "vehicle15": _vehicle15}, "truck6", nonlinear=ASSEMBLED_HUNTING,
+        assemblies={"vehicle": _vehicle15_assembly, "truck6": _truck6_assembly}),
     Family(
         "three-piece-freight", "Kanoje freight wagon",
         "Kanoje, Sharma, Harsha (2017), linearised about the centred state",
         FreightWagonSpec, "indian-freight-empty",
         frozenset({"linear-stability", "nonlinear-hunting"}),
-        {"wagon42": _wagon42}, "wagon42"),
+        {"wagon42": _wagon42}, "wagon42", nonlinear=WAGON_HUNTING),
     Family(
         "three-piece-freight-car", "Garg freight car",
         "Garg & Dukkipati ch. 7, 25-DOF three-piece-truck freight car",
         ThreePieceFreightCarSpec, "freight-three-piece",
-        frozenset({"linear-stability"}),
-        {"freight25": _freight25}, "freight25"),
+        frozenset({"linear-stability", "nonlinear-hunting"}),
+        {"freight25": _freight25}, "freight25", nonlinear=ASSEMBLED_HUNTING,
+        assemblies={"vehicle": _freight25_assembly}),
     Family(
         "locomotive", "locomotive", "Garg & Dukkipati ch. 7, Tables 7.2/7.3",
         LocomotiveSpec, "locomotive-4axle",
-        frozenset({"linear-stability"}),
+        frozenset({"linear-stability", "nonlinear-hunting"}),
         {name: _locomotive for name in LOCOMOTIVE_MODELS},
         lambda spec: "loco17" if spec.axles_per_truck == 2 else "loco21",
-        _locomotive_fits),
+        _locomotive_fits, nonlinear=ASSEMBLED_HUNTING,
+        assemblies={"vehicle": _locomotive_assembly}),
 )}
 """Every family by its ``kind``: the only list of what a family supports."""
 
@@ -193,6 +329,40 @@ def require(spec: Any, analysis: Analysis) -> Family:
     return found
 
 
+def nonlinear_backend(spec: Any) -> NonlinearBackend:
+    """The nonlinear hunting backend of ``spec``'s family; :class:`UnsupportedAnalysis`
+    if it has none."""
+    backend = require(spec, "nonlinear-hunting").nonlinear
+    assert backend is not None  # Family.__post_init__: nonlinear-hunting has a backend
+    return backend
+
+
+def assembly(spec: Any, configuration: str = "vehicle") -> Assembly:
+    """The assembled model of ``spec``'s family in ``configuration``; ValueError naming
+    the family and the configurations it has (none: no assembled model)."""
+    found = family_of(spec)
+    try:
+        return found.assemblies[configuration]
+    except KeyError:
+        raise ValueError(
+            f"no assembled {configuration!r} model for the {found.title} family (kind "
+            f"{found.kind!r}); it has: {', '.join(found.assemblies) or 'none'}") from None
+
+
+def require_backend(spec: Any, name: str) -> NonlinearBackend:
+    """:func:`nonlinear_backend`, which must be the one called ``name`` (a model module's
+    own entry refusing another family's spec): ``UnsupportedAnalysis``, or a
+    :class:`SpecError` on ``kind`` that names the dispatching entry point."""
+    backend = nonlinear_backend(spec)
+    if backend.name != name:
+        found = family_of(spec)
+        raise SpecError([("kind", f"this is the {name} nonlinear model; the {found.title} "
+                                  f"family (kind {found.kind!r}) runs on the {backend.name} "
+                                  "one: call solver.nonlinear.simulate, critical_speed or "
+                                  "bifurcation_diagram, which choose it")])
+    return backend
+
+
 def supporting(analysis: Analysis) -> list[Family]:
     """The families that run ``analysis``."""
     return [f for f in FAMILIES.values() if analysis in f.analyses]
@@ -201,6 +371,16 @@ def supporting(analysis: Analysis) -> list[Family]:
 def linear_model_names() -> list[str]:
     """Every linear model of every family."""
     return [name for f in FAMILIES.values() for name in f.linear_models]
+
+
+def _capability_cell(f: Family, analysis: Analysis) -> str:
+    """yes/no; for nonlinear hunting the backend and its strategies."""
+    if analysis not in f.analyses:
+        return "no"
+    if analysis == "nonlinear-hunting" and f.nonlinear is not None:
+        strategies = ", ".join(s for s in STRATEGIES if s in f.nonlinear.strategies)
+        return f"yes ({f.nonlinear.name}: {strategies})"
+    return "yes"
 
 
 def capability_table() -> str:
@@ -214,6 +394,6 @@ def capability_table() -> str:
             models.sort(key=lambda name: name != f.default_linear_model)
         rows.append([f"{f.title} (`{f.kind}`)", f"`{f.example_preset}`",
                      ", ".join(models) or "-",
-                     *("yes" if a in f.analyses else "no" for a in ANALYSES)])
+                     *(_capability_cell(f, a) for a in ANALYSES)])
     lines = [head, ["---"] * len(head), *rows]
     return "\n".join("| " + " | ".join(line) + " |" for line in lines) + "\n"

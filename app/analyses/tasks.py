@@ -17,7 +17,6 @@ from solver import curving, nonlinear, stability
 from solver.nonlinear.options import NonlinearOptions
 from solver.options import StabilityOptions
 from solver.spec import SpecError, VehicleSpec, spec_class
-from solver.spec.freight import FreightWagonSpec
 
 
 def _load(claim: Claim, db: Database) -> tuple[Vehicle, dict[str, Any]]:
@@ -36,15 +35,18 @@ STABILITY_OPTIONS = TypeAdapter(StabilityOptions)
 
 
 def run_stability(claim: Claim, db: Database) -> dict[str, Any]:
-    """``solver.stability.analyze`` (or, for nonlinear options, the wagon's
-    ``solver.nonlinear.critical_speed``) with the stored options; the result as JSON (SI)."""
+    """``solver.stability.analyze`` (or, for nonlinear options, ``solver.nonlinear.
+    critical_speed``, which runs the family's nonlinear backend) with the stored options;
+    the result as JSON (SI)."""
     spec, stored = _load(claim, db)
     options = STABILITY_OPTIONS.validate_python(stored)
     if isinstance(options, NonlinearOptions):
-        # submission (check_spec_family) only queues nonlinear options for the freight wagon
-        wagon = cast(FreightWagonSpec, spec)
-        out: dict[str, Any] = json.loads(
-            nonlinear.critical_speed(wagon, options).model_dump_json())
+        # submission (check_spec_family) only queues families with nonlinear hunting
+        try:
+            hunting = nonlinear.critical_speed(spec, options)
+        except SpecError as exc:
+            raise PermanentJobError("invalid_spec", str(exc), exc.errors) from None
+        out: dict[str, Any] = json.loads(hunting.model_dump_json())
         return out
     try:
         result = stability.analyze(spec, options)

@@ -1,11 +1,14 @@
-"""``raildyn hunting``: nonlinear time-domain hunting of a freight wagon (Kanoje et al. 2017)."""
+"""``raildyn hunting``: nonlinear time-domain hunting of any family with nonlinear hunting
+(``solver.families``: the Kanoje wagon's own model, or the assembled model of the others).
+Flange contacts, the continuation's diagram and coexisting hunting are printed only where
+the family's backend gives them."""
 
 from __future__ import annotations
 
 import json
 from collections.abc import Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any, cast
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -13,23 +16,24 @@ from app.cli.choices import Units
 from app.cli.output import Column, echo, print_table, quantity, write_csv
 
 if TYPE_CHECKING:  # the command imports the solver lazily (start-up time); these are types
+    from solver.families import Vehicle
     from solver.nonlinear import BifurcationDiagram, NonlinearCriticalSpeed, SimulationResult
-    from solver.spec.freight import FreightWagonSpec
 
 Table = tuple[list[Column], Iterable[list[Any]]]
 
 
-def _load(source: str, assignments: list[str]) -> FreightWagonSpec:
-    """A preset name or a JSON spec file of a family with nonlinear hunting, with overrides."""
+def _load(source: str, assignments: list[str]) -> tuple[Vehicle, bool]:
+    """A preset name or a JSON spec file of a family with nonlinear hunting, with overrides,
+    and whether its backend records flange contacts."""
     from app.cli.inputs import load_spec
     from solver import families
 
     spec = load_spec(source, assignments)
     try:
-        families.require(spec, "nonlinear-hunting")
+        backend = families.nonlinear_backend(spec)
     except families.UnsupportedAnalysis as exc:
         raise typer.BadParameter(exc.message, param_hint="PRESET_OR_SPEC_FILE") from None
-    return cast("FreightWagonSpec", spec)  # the nonlinear family's spec class
+    return spec, backend.flange_events
 
 
 def hunting(
@@ -37,7 +41,7 @@ def hunting(
     speed: Annotated[str, typer.Option(help="Forward speed, e.g. '20 m/s'")] = "20 m/s",
     duration: Annotated[str, typer.Option(help="Simulated time, e.g. '10 s'")] = "10 s",
     initial_displacement: Annotated[
-        str, typer.Option(help="Initial lateral shift of the wagon, e.g. '5 mm'")] = "5 mm",
+        str, typer.Option(help="Initial lateral shift of the vehicle, e.g. '5 mm'")] = "5 mm",
     critical_speed: Annotated[bool, typer.Option(
         "--critical-speed", help="Find the nonlinear critical speed instead")] = False,
     method: Annotated[str, typer.Option(
@@ -58,11 +62,11 @@ def hunting(
         "--json", help="Print the result as JSON (SI), with the coordinates' time histories")
     ] = False,
 ) -> None:
-    """Simulate the wagon at one speed (limit cycle, flange contacts) or find its critical speed."""
+    """Simulate a vehicle at one speed (limit cycle, flange contacts) or find its critical speed."""
     from solver import nonlinear
     from solver.units import to_si
 
-    spec = _load(source, set_ or [])
+    spec, flange_events = _load(source, set_ or [])
     if method not in ("continuation", "ramp"):
         raise typer.BadParameter("use 'continuation' or 'ramp'", param_hint="--method")
     result: NonlinearCriticalSpeed | SimulationResult | BifurcationDiagram
@@ -99,20 +103,20 @@ def hunting(
         if diagram is not None:
             columns, rows = _diagram_table(diagram, units)
         elif isinstance(result, nonlinear.NonlinearCriticalSpeed):
-            columns, rows = _branch_table(result, units)
+            columns, rows = _branch_table(result, units, flange_events)
         elif isinstance(result, nonlinear.SimulationResult):
             columns, rows = _history_table(result, units)
         write_csv(csv, columns, rows, units)
     if as_json:
         typer.echo(json.dumps(payload))
     elif isinstance(result, nonlinear.NonlinearCriticalSpeed):  # --critical-speed
-        _print_branch(result, units)
+        _print_branch(result, units, flange_events)
         if diagram is not None:
             _print_diagram(diagram, units)
     elif diagram is not None:
         _print_diagram(diagram, units)
     elif isinstance(result, nonlinear.SimulationResult):
-        _print_run(result, units)
+        _print_run(result, units, flange_events)
 
 
 def _speed_range(text: str | None) -> tuple[float, float] | None:
@@ -161,11 +165,11 @@ def _print_diagram(diagram: BifurcationDiagram, units: Units) -> None:
 
 
 def _history(result: SimulationResult) -> dict[str, list[float]]:
-    """t (s) and the generalised coordinates (m, rad) of a run, for JSON."""
-    from solver.nonlinear.states import coordinate_labels
-
+    """t (s) and the generalised coordinates (m, rad) of a run, for JSON: the states that
+    have a ``<name>_velocity`` (not the velocities, nor the wagon's rails)."""
     return {"t": result.t.tolist(),
-            **{name: result.states[name].tolist() for name in coordinate_labels()}}
+            **{name: values.tolist() for name, values in result.states.items()
+               if f"{name}_velocity" in result.states}}
 
 
 def _state_column(label: str, units: Units) -> Column:
@@ -191,19 +195,23 @@ BRANCH = [Column("speed", "m/s", digits=".2f"), Column("amplitude", "m", digits=
           Column("flange contacts"), Column("hunting")]
 
 
-def _branch_columns(units: Units) -> list[Column]:
+def _branch_columns(units: Units, flange_events: bool) -> list[Column]:
     length = "mm" if units is Units.si else "in"
-    return [BRANCH[0], Column("amplitude", "m", length, ".3f"), *BRANCH[2:]]
+    return [BRANCH[0], Column("amplitude", "m", length, ".3f"), *BRANCH[2:4],
+            *BRANCH[4:5] * flange_events, BRANCH[5]]
 
 
-def _branch_table(result: NonlinearCriticalSpeed, units: Units) -> Table:
+def _branch_table(result: NonlinearCriticalSpeed, units: Units, flange_events: bool) -> Table:
+    """The ramp's (or tracking's) runs; the flange-contact count only where the backend
+    records flange onsets (a flange spring has none)."""
     rows = [[p.speed, p.amplitude, p.frequency or None,
-             "limit cycle" if p.persistent else "decaying", p.flange_contacts, p.kind]
+             "limit cycle" if p.persistent else "decaying",
+             *[p.flange_contacts] * flange_events, p.kind]
             for p in result.branch]
-    return _branch_columns(units), rows
+    return _branch_columns(units, flange_events), rows
 
 
-def _print_run(result: SimulationResult, units: Units) -> None:
+def _print_run(result: SimulationResult, units: Units, flange_events: bool) -> None:
     cycle = result.limit_cycle
     assert cycle is not None  # simulate() always measures the final window
     length = "mm" if units is Units.si else "in"
@@ -211,12 +219,13 @@ def _print_run(result: SimulationResult, units: Units) -> None:
     state = (f"limit cycle ({result.hunting_kind} hunting)" if result.hunting_kind
              else "limit cycle" if cycle.persistent else "decaying")
     echo(f"{quantity(result.speed, 'm/s', units)}: {state}, leading-wheelset amplitude "
-         f"{quantity(cycle.amplitude, 'm', units, '.3f', length)}, {frequency}, "
-         f"{sum(e.kind == 'onset' for e in result.flange_events)} flange contacts"
+         f"{quantity(cycle.amplitude, 'm', units, '.3f', length)}, {frequency}"
+         + (f", {sum(e.kind == 'onset' for e in result.flange_events)} flange contacts"
+            if flange_events else "")
          + (", flange climb: run stopped" if result.climbed else ""))
 
 
-def _print_branch(result: NonlinearCriticalSpeed, units: Units) -> None:
+def _print_branch(result: NonlinearCriticalSpeed, units: Units, flange_events: bool) -> None:
     from solver.stability import SpeedGrid
 
     nonlinear_speed = (quantity(result.critical_speed, "m/s", units) if result.critical_speed
@@ -235,4 +244,4 @@ def _print_branch(result: NonlinearCriticalSpeed, units: Units) -> None:
         echo(f"{other.kind} hunting below it: met at {quantity(other.found_at, 'm/s', units)} "
              f"(carbody {quantity(other.carbody_amplitude, 'm', units, '.1f', length)}), "
              f"stops at {quantity(other.lowest_speed, 'm/s', units)}")
-    print_table(*_branch_table(result, units), units)
+    print_table(*_branch_table(result, units, flange_events), units)

@@ -1,9 +1,10 @@
-"""Plots of the freight wagon's nonlinear hunting (Kanoje et al. 2017 Figs. 1-6 style): the
-time history and phase plot of one run (the bifurcation diagram is
+"""Plots of nonlinear hunting (Kanoje et al. 2017 Figs. 1-6 style): the time history and
+phase plot of one run of any family (the bifurcation diagram is
 ``app.plots.analysis.bifurcation_diagram``)."""
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 from matplotlib.figure import Figure
@@ -20,7 +21,8 @@ def time_history(result: SimulationResult, units: UnitSystem = "si") -> Figure:
     wheelset's phase plot (``solver.nonlinear.SimulationResult``)."""
     fig = new_figure(10.0, 4.0)
     history, phase = fig.subplots(1, 2)
-    lateral = LENGTH(result.states["wheelset1.lateral"], units)
+    leading = leading_wheelset(result)
+    lateral = LENGTH(result.states[leading], units)
     history.plot(result.t, lateral, lw=0.8, label="wheelset 1")
     history.plot(result.t, LENGTH(result.states["carbody.lateral"], units), lw=0.8,
                  label="carbody")
@@ -28,8 +30,17 @@ def time_history(result: SimulationResult, units: UnitSystem = "si") -> Figure:
                 title=f"{SPEED(result.speed, units):.1f} {SPEED.label(units)}")
     history.legend()
     velocity_unit = "m/s" if units == "si" else "in/s"
-    phase.plot(lateral, convert(result.states["wheelset1.lateral_velocity"], "m/s", units,
+    phase.plot(lateral, convert(result.states[f"{leading}_velocity"], "m/s", units,
                                 velocity_unit), lw=0.6)
     phase.set(xlabel=f"wheelset 1 lateral [{LENGTH.label(units)}]",
               ylabel=f"lateral velocity [{velocity_unit}]", title="phase plot, leading wheelset")
     return fig
+
+
+LEADING = re.compile(r"(.+\.)?wheelset1\.lateral")
+
+
+def leading_wheelset(result: SimulationResult) -> str:
+    """The leading wheelset's lateral coordinate: ``wheelset1.lateral`` (the wagon, the
+    freight car, the locomotives) or ``truck1.wheelset1.lateral`` (the MIT vehicle)."""
+    return next(name for name in result.states if LEADING.fullmatch(name))

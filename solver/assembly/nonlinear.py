@@ -9,9 +9,9 @@ about centred running is the assembled linear system of the same geometry
 (``NonlinearVehicle.linear_system``): with ``geometry="table"`` the linear constants λ, δ0,
 Δ, σ are those of the table's centre (``ConstraintTable.centre_coefficients``).
 
-Families (by spec type): the MIT generic-truck vehicle (App. E, ``vehicle15``; ``truck6`` on
-request), the road locomotives (loco17/loco21) and Garg & Dukkipati's freight car on
-three-piece trucks (freight25).
+Families (their assemblies in ``solver.families``): the MIT generic-truck vehicle (App. E,
+``vehicle15``; ``truck6`` on request), the road locomotives (loco17/loco21) and Garg &
+Dukkipati's freight car on three-piece trucks (freight25).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from solver.assembly import locomotive, mit, three_piece
+from solver import families
 from solver.assembly import nonlinear_integrator as integrator
 from solver.assembly import nonlinear_kernel as kernel
 from solver.assembly.bodies import POSE
@@ -156,22 +156,10 @@ class NonlinearContact:
 
 def assembled_model(spec: AssembledSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS,
                     configuration: Configuration = "vehicle") -> VehicleModel:
-    """The family's assembly: ``mit.vehicle15`` (or ``mit.truck6``, front truck),
-    ``locomotive.locomotive`` or ``three_piece.freight_car`` by the spec's type."""
-    if isinstance(spec, VehicleSpec):
-        return mit.truck6(spec, "front", assumptions) if configuration == "truck6" else (
-            mit.vehicle15(spec, assumptions))
-    if isinstance(spec, LocomotiveSpec):
-        return locomotive.locomotive(spec, assumptions)
-    if isinstance(spec, ThreePieceFreightCarSpec):
-        return three_piece.freight_car(spec, assumptions)
-    raise _not_assembled(spec)
-
-
-def _not_assembled(spec: object) -> ValueError:
-    return ValueError(f"no assembled model for a {type(spec).__name__}: nonlinear hunting "
-                      "of the assembled model covers VehicleSpec, LocomotiveSpec and "
-                      "ThreePieceFreightCarSpec")
+    """The family's assembly in ``configuration`` (``solver.families.assembly``):
+    ``mit.vehicle15`` (or ``mit.truck6``, front truck), ``locomotive.locomotive`` or
+    ``three_piece.freight_car``; ValueError naming the family if it has none."""
+    return families.assembly(spec, configuration)(spec, assumptions)
 
 
 def _spec_table(spec: AssembledSpec) -> ConstraintTable:
@@ -181,6 +169,25 @@ def _spec_table(spec: AssembledSpec) -> ConstraintTable:
     if not wr.wheel_profile or not wr.rail_profile:
         raise ValueError("geometry 'table' needs wheel_rail.wheel_profile and rail_profile")
     return pair_constraints(wr.wheel_profile, wr.rail_profile)
+
+
+def spec_contact(spec: AssembledSpec) -> NonlinearContact:
+    """The spec's own wheel/rail geometry: its constraint table (``wheel_rail.geometry``,
+    or the wheel_profile/rail_profile pair) where it has one, else App. C's linear
+    constants; the other inputs at their defaults. With a table the linear constants of the
+    model are those of the table's centre, not the spec's λ, δ0, Δ, σ (a spec whose linear
+    models ignore its profiles, ``linear_from_geometry`` false, can therefore have another
+    Hopf point here than in ``solver.stability.analyze``)."""
+    wr = spec.wheel_rail
+    has_table = getattr(wr, "geometry", None) is not None or bool(
+        wr.wheel_profile and wr.rail_profile)
+    return NonlinearContact(geometry="table" if has_table else "linear")
+
+
+def spec_vehicle(spec: AssembledSpec) -> NonlinearVehicle:
+    """``NonlinearVehicle.of(spec, spec_contact(spec))``: the vehicle the family entry
+    points of ``solver.nonlinear`` run."""
+    return NonlinearVehicle.of(spec, spec_contact(spec))
 
 
 def with_coefficients(spec: Any, coefficients: CentreCoefficients) -> Any:
@@ -219,9 +226,8 @@ class NonlinearVehicle:
     def of(cls, spec: AssembledSpec, contact: NonlinearContact = NonlinearContact(),
            assumptions: Assumptions = DEFAULT_ASSUMPTIONS,
            configuration: Configuration = "vehicle") -> NonlinearVehicle:
-        """Raises ValueError naming the spec type if its family has no assembly."""
-        if not isinstance(spec, VehicleSpec | LocomotiveSpec | ThreePieceFreightCarSpec):
-            raise _not_assembled(spec)
+        """Raises ValueError naming the family if it has no assembly."""
+        families.assembly(spec, configuration)
         a = spec.wheelset.contact_half_distance
         if contact.geometry == "linear":
             centre = linear_geometry(spec)

@@ -8,18 +8,36 @@ cycle, then ``ramp_down``: lower the speed in steps from the last cycle, bisect 
 last persisting and the first decaying speed. The result is the wagon's
 ``NonlinearCriticalSpeed`` (``method="ramp"``); its ``branch`` is the stable branch of the
 bifurcation diagram (limit-cycle amplitude of the first wheelset against speed).
+
+``critical_speed(spec, options)`` is the family entry of ``solver.nonlinear.critical_speed``
+for the assembled families: the ramp on the spec's own geometry
+(``solver.assembly.nonlinear.spec_vehicle``). There is no shooting or continuation of
+periodic orbits for the assembled models yet, so the default ``nonlinear_method``
+"continuation" is answered by the ramp, with the reason in ``declined["continuation"]``.
 """
 
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
-from solver.assembly.nonlinear import Array, NonlinearVehicle, simulate
+from solver.assembly.nonlinear import (
+    Array,
+    AssembledSpec,
+    NonlinearVehicle,
+    simulate,
+    spec_vehicle,
+)
 from solver.nonlinear.critical_speed import ramp_down
-from solver.nonlinear.options import DEFAULT_OPTIONS
+from solver.nonlinear.options import DEFAULT_OPTIONS, NonlinearOptions
 from solver.nonlinear.result import NonlinearCriticalSpeed
 from solver.nonlinear.simulation import SimulationResult
 from solver.stability.critical_speed import scan
+
+NO_CONTINUATION = ("no shooting or continuation of periodic orbits for the assembled models "
+                   "yet: the ramp answered")
+"""``declined["continuation"]`` of an assembled family's critical speed."""
 
 RELEASE_AMPLITUDE = 0.9
 """Largest wheelset excursion of the release, share of y_fc (as the wagon's)."""
@@ -85,3 +103,17 @@ def ramp_critical_speed(
 
     return ramp_down(first, _persists(first), first.hunting_kind, linear, run_from,
                      speed_step, tolerance, speed_min)
+
+
+def critical_speed(spec: AssembledSpec, options: NonlinearOptions = DEFAULT_OPTIONS,
+                   method: Literal["continuation", "ramp"] | None = None
+                   ) -> NonlinearCriticalSpeed:
+    """Nonlinear critical speed of an assembled family's ``spec`` by :func:`ramp_critical_speed`
+    with ``options``' ramp arguments, on ``spec_vehicle(spec)`` (the spec's own geometry);
+    ``method`` replaces ``options.nonlinear_method``. The result's ``method`` is "ramp";
+    asked for "continuation", its ``declined`` says why that did not answer."""
+    result = ramp_critical_speed(spec_vehicle(spec), **options.ramp_arguments())
+    if (method or options.nonlinear_method) == "ramp":
+        return result
+    return result.model_copy(update={"declined": {"continuation": NO_CONTINUATION,
+                                                  **result.declined}})

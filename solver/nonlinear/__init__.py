@@ -1,18 +1,26 @@
-"""Nonlinear time-domain hunting of a freight wagon (Kanoje, Sharma, Harsha 2017).
+"""Nonlinear time-domain hunting: of every family through its backend in
+``solver.families`` (``simulate``, ``critical_speed``, ``bifurcation_diagram``, see
+``solver.nonlinear.dispatch``), and the freight wagon's own model (Kanoje, Sharma, Harsha 2017).
 
 - ``simulate(spec, speed, duration, initial_lateral_displacement)``: time histories, flange
-  events, limit-cycle amplitude and frequency;
+  events (the wagon), limit-cycle amplitude and frequency;
 - ``linearize(spec, speed) -> (A, labels)``: the state matrix about the centred state;
 - ``linear_critical_speed(spec)``: every zero-damping crossing of its least-damped mode, by
   the stability scan (the wagon's linear model ``wagon42`` of ``solver.families``);
-- ``critical_speed(spec, method="continuation" | "ramp")``: the nonlinear critical speed, the
-  fold of the hunting branch (path-following, default) or by a speed ramp-down;
+- ``critical_speed(spec, options, method="continuation" | "ramp")``: the nonlinear critical
+  speed, the fold of the hunting branch (path-following, default; the wagon only, the
+  assembled families answer it by the ramp and say so) or by a speed ramp-down
+  (``ramp_critical_speed``: the wagon's own);
 - ``bifurcation_diagram(spec, speed_range)``: the hunting orbits followed in speed from the
-  Hopf point (amplitudes, periods, Floquet stability, folds).
+  Hopf point (amplitudes, periods, Floquet stability, folds; the wagon only).
 """
 
-from solver.nonlinear.continuation import BifurcationDiagram, bifurcation_diagram
-from solver.nonlinear.critical_speed import critical_speed
+from solver.nonlinear.continuation import BifurcationDiagram
+
+# the wagon's submodule critical_speed is imported before the entry point of the same name is
+# bound below, so that a later import of the submodule does not rebind the package attribute
+from solver.nonlinear.critical_speed import ramp_critical_speed
+from solver.nonlinear.dispatch import bifurcation_diagram, critical_speed, simulate
 from solver.nonlinear.linear_model import (
     FirstOrderSystem,
     LinearStability,
@@ -22,7 +30,7 @@ from solver.nonlinear.linear_model import (
 from solver.nonlinear.linearization import linearize
 from solver.nonlinear.options import Options
 from solver.nonlinear.result import BranchPoint, CoexistingHunting, NonlinearCriticalSpeed
-from solver.nonlinear.simulation import FlangeEvent, SimulationResult, simulate
+from solver.nonlinear.simulation import FlangeEvent, SimulationResult
 from solver.nonlinear.states import state_labels
 
 __all__ = [
@@ -40,6 +48,7 @@ __all__ = [
     "freight_wagon_model",
     "linear_critical_speed",
     "linearize",
+    "ramp_critical_speed",
     "simulate",
     "state_labels",
 ]

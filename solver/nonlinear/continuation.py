@@ -50,7 +50,7 @@ from pydantic import BaseModel, Field
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from solver.families import require
+from solver.families import require_backend
 from solver.nonlinear import integrator, model, shooting
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
@@ -728,9 +728,10 @@ def bifurcation_diagram(
     With ``start`` the branch is followed from the periodic orbit next to that attractor
     (with its Floquet multipliers) towards lower speeds instead of from the Hopf point; its
     fold is where the stable cycle ceases to exist. A spec of a family without nonlinear
-    hunting is ``solver.families.UnsupportedAnalysis``.
+    hunting is ``solver.families.UnsupportedAnalysis``, one of another backend a
+    ``SpecError`` naming ``solver.nonlinear``'s dispatching entry points.
     """
-    require(spec, "nonlinear-hunting")
+    require_backend(spec, "wagon")
     if stability not in ("every point", "folds"):
         raise ValueError("stability must be 'every point' or 'folds'")
     family = _Continuation(spec, rtol, tolerance)

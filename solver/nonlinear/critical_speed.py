@@ -53,7 +53,7 @@ from typing import Literal, cast
 
 import numpy as np
 
-from solver.families import require
+from solver.families import require_backend
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
 from solver.nonlinear.continuation import (
@@ -146,7 +146,7 @@ def critical_speed(
     the fold, that attractor outlives the orbits followed and sets the critical speed
     (``method="tracking"``, ``fold_speed`` still the fold). From the ramp's cycles, the
     stretches and the tracking below them already start at its lowest cycles."""
-    require(spec, "nonlinear-hunting")
+    require_backend(spec, "wagon")
     chosen = method or options.nonlinear_method
     ramp_options = options.ramp_arguments()
     if chosen == "ramp":

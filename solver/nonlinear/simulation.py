@@ -15,7 +15,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from solver.families import require
+from solver.families import require_backend
 from solver.nonlinear import integrator, model
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
@@ -135,7 +135,7 @@ def simulate(
     ``max_step`` (s; a flange contact lasts ≈10 ms) so that no contact is stepped over.
     A spec of a family without nonlinear hunting is ``solver.families.UnsupportedAnalysis``.
     """
-    require(spec, "nonlinear-hunting")
+    require_backend(spec, "wagon")
     p = P.pack(spec, speed)
     clearance = p[P.FLANGE_CLEARANCE]
     if initial_state is None:

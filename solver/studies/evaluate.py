@@ -29,7 +29,6 @@ from solver.studies.options import SolveFor, StudyOptions
 
 if TYPE_CHECKING:
     from solver.nonlinear.result import NonlinearCriticalSpeed
-    from solver.spec.freight import FreightWagonSpec
 
 KINDS = ("stability", "curving", "tradeoff", "target")
 TARGET_FIELD = "critical_speed"
@@ -62,11 +61,11 @@ def evaluate(kind: str, base: SpecModel, points: list[dict[str, float]],
              progress: Progress = _ignore) -> list[dict[str, Any]]:
     """One result row per point: ``{"point", "error", <outputs>}`` (SI).
 
-    Nonlinear stability options (the freight wagon) find each point's nonlinear critical
-    speed by simulation (``solver.nonlinear.critical_speed``). ``progress`` hears of every
-    finished point: after each curving, target or nonlinear point, after the one batched
-    search of linear stability points, and at once for points whose overrides break a spec
-    rule."""
+    Nonlinear stability options find each point's nonlinear critical speed by simulation
+    (``solver.nonlinear.critical_speed``: the family's nonlinear backend). ``progress``
+    hears of every finished point: after each curving, target or nonlinear point, after the
+    one batched search of linear stability points, and at once for points whose overrides
+    break a spec rule."""
     check(kind, options)
     rows = [{"point": point, "error": None} for point in points]
     specs = _specs(base, rows, options.hold_damping_ratio)
@@ -119,8 +118,7 @@ def _nonlinear(specs: dict[int, SpecModel], rows: list[dict[str, Any]],
     from solver import nonlinear
 
     for k, spec in specs.items():
-        # the nonlinear method is the freight wagon's (FreightWagonSpec)
-        result = nonlinear.critical_speed(cast("FreightWagonSpec", spec), options)
+        result = nonlinear.critical_speed(spec, options)
         rows[k]["critical_speed"] = result.critical_speed
         rows[k]["linear_critical_speed"] = result.linear_critical_speed
         rows[k].update(_hunting_speeds(result))

@@ -2,12 +2,14 @@
 
 import json
 import re
+from dataclasses import replace
 
 import pytest
 from typer.testing import CliRunner
 
 import solver.nonlinear
 from app.cli import cli
+from solver.families import FAMILIES
 from solver.nonlinear import BifurcationDiagram, BranchPoint, NonlinearCriticalSpeed
 
 
@@ -22,7 +24,11 @@ def test_hunting_json_and_plot(tmp_path):
     assert figure.stat().st_size > 0
 
 
-def test_hunting_rejects_a_non_freight_preset():
+def test_hunting_rejects_a_family_without_nonlinear_hunting(monkeypatch):
+    """Every family has nonlinear hunting: the generic truck's is taken away here."""
+    truck = FAMILIES["generic-truck"]
+    monkeypatch.setitem(FAMILIES, "generic-truck", replace(
+        truck, analyses=truck.analyses - {"nonlinear-hunting"}, nonlinear=None))
     result = CliRunner().invoke(cli, ["hunting", "mit-conventional-new"])
     assert result.exit_code != 0
     words = " ".join(re.sub("[│╭╮╰╯─]", " ", result.output).split())

@@ -353,10 +353,7 @@ def test_nonlinear_critical_speed_of_the_freight_wagon_runs_as_a_job(live_server
                       "body_hunting_speed [m/s],error")
 
 
-def test_nonlinear_method_needs_the_freight_wagon(live_server):
-    problem = _problem(live_server.client.post("/analyses/stability", json={
-        **PRESET, "options": {"method": "nonlinear"}}), 422)
-    assert problem["errors"][0]["field"] == "options.method"
+def test_curving_needs_the_generic_truck(live_server):
     _problem(live_server.client.post("/analyses/curving", json={
         "preset": "indian-freight-empty", "options": {"degree_of_curve": 5}}), 422)
 

@@ -1,5 +1,6 @@
-"""The ch. 7 families through the service: linear stability runs, curving and the nonlinear
-method are refused with a 422 naming the reason (issue 12)."""
+"""The ch. 7 families through the service: linear stability and nonlinear hunting (the
+assembled model, issue 25) run, curving and foreign models are refused with a 422 naming
+the reason (issue 12)."""
 
 from __future__ import annotations
 
@@ -22,14 +23,31 @@ def test_family_stability_runs_with_its_model(live_server, preset, model):
     assert done["result"]["model"] == model and done["result"]["critical_speed"] > 5
 
 
-def test_curving_nonlinear_and_foreign_models_are_refused(live_server):
+def test_the_nonlinear_critical_speed_of_a_locomotive_runs_as_a_job(live_server):
+    """The default continuation is answered by the ramp (short runs keep it cheap) and the
+    result says so; stored, served and plotted like the wagon's."""
+    client = live_server.client
+    body = client.post("/analyses/stability", json={
+        "preset": "locomotive-6axle",
+        "options": {"method": "nonlinear", "duration": "2 s", "settle": "4 s"}}).json()
+    done = wait_until(lambda: (b := client.get(f"/analyses/{body['id']}").json())["status"]
+                      in ("succeeded", "failed") and b, 120, "the nonlinear analysis")
+    assert done["status"] == "succeeded", done["error"]
+    result = done["result"]
+    assert result["type"] == "stability.nonlinear" and result["method"] == "ramp"
+    assert "continuation" in result["declined"] and result["bifurcation"] is None
+    assert 5 < result["critical_speed"] < result["linear_critical_speed"] + 0.25
+    assert result["branch"][0]["persistent"]
+    listed = client.get(f"/analyses/{body['id']}/plots").json()
+    assert [p["name"] for p in listed["plots"]] == ["bifurcation"]
+    assert client.get(listed["plots"][0]["url"]).content.startswith(b"\x89PNG")
+
+
+def test_curving_and_foreign_models_are_refused(live_server):
     client = live_server.client
     problem = _problem(client.post("/analyses/curving", json={
         "preset": "locomotive-4axle", "degree_of_curve": 5}), 422)
     assert "curving" in problem["errors"][0]["message"]
-    problem = _problem(client.post("/analyses/stability", json={
-        "preset": "freight-three-piece", "method": "nonlinear"}), 422)
-    assert problem["errors"][0]["field"].endswith("method")
     problem = _problem(client.post("/analyses/stability", json={
         "preset": "locomotive-4axle", "model": "loco21"}), 422)
     assert problem["errors"][0]["field"].endswith("model")

@@ -75,25 +75,31 @@ def test_an_unsupported_analysis_names_the_family_and_the_analysis():
     with pytest.raises(InvalidInput) as refused:
         check_spec_family("curving", "linear", spec)
     assert refused.value.errors == [("preset", error.message)]
-    with pytest.raises(InvalidInput) as refused:
-        check_spec_family("stability", "nonlinear", spec)
-    assert refused.value.errors[0][0] == "options.method"
-    assert "indian-freight-empty" in refused.value.errors[0][1]
 
 
 def test_the_checks_follow_the_registry(monkeypatch):
-    """Take curving from the generic truck and give nonlinear hunting to the locomotive:
-    the service's and the command line's checks follow (they hold no list of their own)."""
+    """Take curving from the generic truck and nonlinear hunting from the locomotive: the
+    service's, the command line's and ``solver.nonlinear``'s checks follow (they hold no
+    list of their own)."""
     truck, loco = FAMILIES["generic-truck"], FAMILIES["locomotive"]
     monkeypatch.setitem(FAMILIES, "generic-truck",
                         replace(truck, analyses=truck.analyses - {"curving"}))
     monkeypatch.setitem(FAMILIES, "locomotive",
-                        replace(loco, analyses=loco.analyses | {"nonlinear-hunting"}))
+                        replace(loco, analyses=loco.analyses - {"nonlinear-hunting"},
+                                nonlinear=None))
     mit = presets.load("mit-conventional-new")
     with pytest.raises(InvalidInput) as refused:
         check_spec_family("curving", "linear", mit)
     assert "is not available for the MIT generic truck" in refused.value.errors[0][1]
-    check_spec_family("stability", "nonlinear", presets.load("locomotive-4axle"))
+    locomotive = presets.load("locomotive-4axle")
+    with pytest.raises(InvalidInput) as refused:
+        check_spec_family("stability", "nonlinear", locomotive)
+    assert refused.value.errors[0][0] == "options.method"
+    assert "indian-freight-empty" in refused.value.errors[0][1]
+    from solver import nonlinear
+
+    with pytest.raises(UnsupportedAnalysis, match=r"nonlinear hunting.*'locomotive'"):
+        nonlinear.critical_speed(locomotive)
     from typer.testing import CliRunner
 
     from app.cli import cli
@@ -103,6 +109,18 @@ def test_the_checks_follow_the_registry(monkeypatch):
     words = " ".join(re.sub("[│╭╮╰╯─]", " ", result.output).split())
     assert result.exit_code == 2 and "curving (MIT App. H) is not available" in words
     assert "curving: no" in _table_row(families.capability_table(), "generic-truck")
+    result = CliRunner().invoke(cli, ["hunting", "locomotive-4axle"])
+    words = " ".join(re.sub("[│╭╮╰╯─]", " ", result.output).split())
+    assert result.exit_code == 2 and "nonlinear hunting (time simulation" in words
+    assert "nonlinear-hunting: no" in _table_row(families.capability_table(), "locomotive")
+
+
+def test_a_family_needs_a_nonlinear_backend_for_nonlinear_hunting_and_only_it():
+    wagon = FAMILIES["three-piece-freight"]
+    with pytest.raises(ValueError, match="nonlinear backend"):
+        replace(wagon, nonlinear=None)
+    with pytest.raises(ValueError, match="nonlinear backend"):
+        replace(FAMILIES["locomotive"], analyses=frozenset({"linear-stability"}))
 
 
 def _table_row(table: str, kind: str) -> str:

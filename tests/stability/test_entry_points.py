@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import importlib
 import inspect
+from dataclasses import replace
 
 import pytest
 
 from solver import nonlinear, presets, stability
-from solver.families import UnsupportedAnalysis
+from solver.families import FAMILIES, UnsupportedAnalysis
 from solver.nonlinear.options import DEFAULT_OPTIONS, NonlinearOptions
 from solver.stability.options import LinearOptions
 
@@ -39,8 +40,12 @@ def test_a_linear_model_of_another_family_names_both():
     lambda spec: nonlinear.critical_speed(spec),
     lambda spec: nonlinear.bifurcation_diagram(spec),
 ], ids=["simulate", "critical_speed", "bifurcation_diagram"])
-def test_nonlinear_hunting_of_a_family_without_it_is_the_registry_s_error(call):
-    """Was ``AttributeError: 'WheelRail' object has no attribute 'two_zone_profile'``."""
+def test_nonlinear_hunting_of_a_family_without_it_is_the_registry_s_error(call, monkeypatch):
+    """Was ``AttributeError: 'WheelRail' object has no attribute 'two_zone_profile'``
+    (every family has nonlinear hunting now: the generic truck's is taken away here)."""
+    truck = FAMILIES["generic-truck"]
+    monkeypatch.setitem(FAMILIES, "generic-truck", replace(
+        truck, analyses=truck.analyses - {"nonlinear-hunting"}, nonlinear=None))
     with pytest.raises(UnsupportedAnalysis, match=r"MIT generic truck.*indian-freight-empty"):
         call(presets.load("mit-conventional-new"))
 

@@ -1,0 +1,107 @@
+"""Nonlinear hunting of every family through the registry (issue 25): ``solver.nonlinear``'s
+entry points dispatch to the family's backend, the command line and the studies run them,
+and an assembled family's critical speed says which strategy answered."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from app.cli import cli
+from solver import families, nonlinear, presets
+from solver.assembly import nonlinear_critical_speed as assembled
+from solver.assembly.nonlinear import spec_contact, spec_vehicle
+from solver.families import FAMILIES, SpecError, UnsupportedStrategy
+from solver.nonlinear import simulation
+from solver.nonlinear.options import NonlinearOptions
+from solver.studies.evaluate import evaluate
+from solver.studies.options import StudyOptions
+
+SHORT = NonlinearOptions(method="nonlinear", duration=2.0, settle=4.0)
+"""A cheap ramp (short runs place the critical speed a little low: only its existence and
+bounds are checked here)."""
+ASSEMBLED = [kind for kind, f in FAMILIES.items()
+             if f.nonlinear is families.ASSEMBLED_HUNTING]
+
+
+def test_every_family_has_nonlinear_hunting_and_its_backend():
+    assert families.supporting("nonlinear-hunting") == list(FAMILIES.values())
+    assert FAMILIES["three-piece-freight"].nonlinear is families.WAGON_HUNTING
+    assert sorted(ASSEMBLED) == ["generic-truck", "locomotive", "three-piece-freight-car"]
+    assert "yes (assembled: ramp)" in families.capability_table()
+    assert "yes (wagon: continuation, ramp)" in families.capability_table()
+
+
+@pytest.mark.parametrize("kind", ASSEMBLED)
+def test_simulate_runs_the_assembled_model_on_the_spec_s_own_geometry(kind):
+    spec = presets.load(FAMILIES[kind].example_preset)
+    assert spec_contact(spec).geometry == "table"  # every preset names a profile pair
+    run = nonlinear.simulate(spec, speed=30.0, duration=1.0,
+                             initial_lateral_displacement=0.002)
+    assert list(run.states)[:len(spec_vehicle(spec).model.dofs)] == list(
+        spec_vehicle(spec).model.dofs)
+    assert run.t[-1] == pytest.approx(1.0) and not run.flange_events
+
+
+def test_a_spec_without_profiles_runs_on_its_linear_constants():
+    spec = presets.load("locomotive-6axle")
+    bare = spec.model_copy(update={"wheel_rail": spec.wheel_rail.model_copy(
+        update={"wheel_profile": None, "rail_profile": None})})
+    assert spec_contact(bare).geometry == "linear"
+    vehicle = spec_vehicle(bare)
+    assert vehicle.geometry.coefficients.conicity == pytest.approx(
+        bare.wheel_rail.conicity)
+
+
+def test_the_assembled_critical_speed_answers_continuation_by_the_ramp():
+    spec = presets.load("locomotive-6axle")
+    asked = nonlinear.critical_speed(spec, SHORT)
+    assert asked.method == "ramp"
+    assert asked.declined == {"continuation": assembled.NO_CONTINUATION}
+    by_ramp = nonlinear.critical_speed(spec, SHORT, method="ramp")
+    assert by_ramp.declined == {}
+    assert by_ramp.critical_speed == asked.critical_speed
+    linear = asked.linear_critical_speed
+    assert linear is not None and asked.critical_speed is not None
+    # above the Hopf point the centred state is unstable: hunting persists there
+    assert 0.8 * linear < asked.critical_speed < linear + SHORT.tolerance
+    assert asked.branch[0].persistent and not asked.branch[-1].persistent
+    assert asked.critical_speed == assembled.ramp_critical_speed(
+        spec_vehicle(spec), **SHORT.ramp_arguments()).critical_speed
+
+
+def test_the_assembled_bifurcation_diagram_names_the_missing_strategy():
+    with pytest.raises(UnsupportedStrategy, match=r"continuation.*'locomotive'.*ramp-down"):
+        nonlinear.bifurcation_diagram(presets.load("locomotive-4axle"))
+
+
+def test_the_wagon_s_own_model_refuses_another_family_s_spec():
+    with pytest.raises(SpecError, match=r"wagon nonlinear model.*solver\.nonlinear\.simulate"):
+        simulation.simulate(presets.load("freight-three-piece"), 20.0, 1.0)
+
+
+def test_a_nonlinear_study_point_on_an_assembled_family():
+    (row,) = evaluate("stability", presets.load("freight-three-piece"),
+                      [{"secondary.warp_stiffness": 2e6}],
+                      StudyOptions(stability=SHORT))
+    assert row["error"] is None
+    assert row["critical_speed"] > 5 and row["linear_critical_speed"] > 5
+
+
+def test_hunting_cli_runs_an_assembled_family():
+    runner = CliRunner()
+    run = runner.invoke(cli, ["hunting", "locomotive-6axle", "--speed", "30 m/s",
+                              "--duration", "5 s"])
+    assert run.exit_code == 0, run.output
+    assert "30.00 m/s" in run.output and "flange contacts" not in run.output
+    found = runner.invoke(cli, ["hunting", "locomotive-6axle", "--critical-speed", "--json"])
+    assert found.exit_code == 0, found.output
+    result = json.loads(found.output)
+    assert result["method"] == "ramp" and "continuation" in result["declined"]
+    table = runner.invoke(cli, ["hunting", "locomotive-6axle", "--critical-speed"])
+    assert "continuation did not answer" in table.output
+    assert "flange contacts" not in table.output and "limit cycle" in table.output
+    refused = runner.invoke(cli, ["hunting", "mit-conventional-new", "--bifurcation"])
+    assert refused.exit_code == 2 and "continuation" in refused.output
