@@ -17,11 +17,14 @@ class NonlinearOptions(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     method: Literal["nonlinear"] = Field(
-        description="nonlinear: the freight wagon's nonlinear critical speed "
-                    "(three-piece-freight specs only; see nonlinear_method)")
+        description="nonlinear: the nonlinear critical speed by time simulation (every "
+                    "family: the freight wagon's own model, the others' assembled model; "
+                    "see nonlinear_method)")
     nonlinear_method: Literal["continuation", "ramp"] = Field(
         default="continuation", description=(
-            "continuation: the fold of the hunting-orbit branch followed from the Hopf point "
+            "continuation (the freight wagon only; the other families answer it by the "
+            "ramp and say so in the result's declined): "
+            "the fold of the hunting-orbit branch followed from the Hopf point "
             "(deterministic), else the stable orbits followed from the ramp's cycles; "
             "where the ramp's hunting persists below that fold or those orbits, it is "
             "tracked down by long runs to where it stops (result method 'tracking'); "

@@ -51,8 +51,9 @@ class CoexistingHunting(BaseModel):
 
 
 class NonlinearCriticalSpeed(BaseModel):
-    """Nonlinear critical speed of the three-piece freight wagon (Kanoje et al. Section 6)
-    and the stable branch of its bifurcation diagram."""
+    """Nonlinear critical speed of a vehicle (Kanoje et al. Section 6: the freight wagon's
+    own model, or the assembled model of the other families) and the stable branch of its
+    bifurcation diagram."""
 
     type: Literal["stability.nonlinear"] = Field(
         default="stability.nonlinear", description="Result type (discriminator)")
@@ -93,8 +94,9 @@ class NonlinearCriticalSpeed(BaseModel):
             "Why a strategy did not give the answer, by strategy: hopf-continuation (the "
             "branch from the Hopf point: no Hopf point, its orbit failed, or it found no "
             "stable orbit, when the ramp's cycles or the tracking answered), ramp (no speed "
-            "to start from, or no persisting cycle at the start speed); empty when the "
-            "first strategy answered"))
+            "to start from, or no persisting cycle at the start speed), continuation (an "
+            "assembled family: no shooting or continuation of its periodic orbits yet, "
+            "the ramp answered); empty when the first strategy answered"))
     coexisting: CoexistingHunting | None = Field(
         default=None, description="Continuation: hunting of the other kind met by a release "
                                   "from the least-damped mode 0.1 m/s below the critical "
