@@ -124,7 +124,8 @@ def test_ramp_critical_speed_of_a_locomotive_on_s1002():
 
 
 def test_a_family_without_an_assembly_is_refused_by_name():
-    with pytest.raises(ValueError, match="FreightWagonSpec"):
+    with pytest.raises(ValueError, match=r"Kanoje freight wagon family \(kind "
+                                         r"'three-piece-freight'\); it has: none"):
         NonlinearVehicle.of(presets.load("indian-freight-empty"))
 
 
