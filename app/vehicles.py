@@ -15,6 +15,9 @@ from solver.families import Vehicle as Vehicle  # re-exported: the app names it 
 from solver.spec import SpecError, SpecModel
 from solver.stability.options import LinearOptions
 
+if TYPE_CHECKING:  # the curving package loads the curving solver: imported where used
+    from solver.curving.condition import CurveCondition
+
 Override = float | str
 OptionsT = TypeVar("OptionsT")
 
@@ -126,6 +129,19 @@ def check_spec_family(kind: str, method: str, spec: Vehicle, model: str | None =
         raise InvalidInput([(location, exc.message)]) from None
     except ValueError as exc:
         raise InvalidInput([(location, str(exc))]) from None
+
+
+def check_curve_condition(spec: Vehicle, condition: CurveCondition,
+                          where: str = "options.") -> None:
+    """Every field of ``condition`` must be one the spec family's curving takes
+    (``solver.curving.check_condition``); 422 naming each field under ``where``."""
+    from solver import curving  # the curving solver loads only when a curve is checked
+
+    try:
+        curving.check_condition(spec, condition)
+    except SpecError as exc:
+        raise InvalidInput([(f"{where}{path}", message) for path, message in exc.errors]
+                           ) from None
 
 
 def with_resolved_model(options: OptionsT, spec: SpecModel) -> OptionsT:

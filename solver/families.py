@@ -32,12 +32,16 @@ ANALYSES: dict[Analysis, str] = {
     "linear-stability": "linear stability (eigenvalues vs speed, linear critical speed)",
     "nonlinear-hunting": "nonlinear hunting (time simulation, nonlinear critical speed, "
                          "bifurcation diagram)",
-    "curving": "steady-state curving (MIT App. H)",
+    "curving": "steady-state curving",
 }
 """Every analysis a family may support, with the words an error message uses for it."""
 
 Builder = Callable[[Any, Any, "Assumptions"], "LinearModel"]
 """(spec, truck, assumptions) -> the linear model; ``truck`` matters to truck6 only."""
+
+CurvingBackend = Callable[[Any, Any, Any], Any]
+"""(spec, ``CurveCondition``, ``solver.curving.analysis.Sweep``) -> ``CurvingResult``: how a
+family's curving runs (``solver.curving.analyze`` dispatches on it)."""
 
 
 class UnsupportedAnalysis(SpecError):
@@ -73,8 +77,15 @@ class Family:
     """A model name, or a function of the spec that names it (e.g. by axle count)."""
     fits: Callable[[Any, str], str | None] = lambda _spec, _model: None
     """Why linear model ``model`` cannot analyse ``spec`` (None when it can)."""
+    curving: CurvingBackend | None = None
+    """Its curving solver (needed when it supports "curving")."""
+    curving_fields: frozenset[str] | None = None
+    """The ``CurveCondition`` fields its curving solver takes (None: every one); any other
+    field away from its default is refused (``solver.curving.check_condition``)."""
 
     def __post_init__(self) -> None:
+        if "curving" in self.analyses and self.curving is None:
+            raise ValueError(f"{self.kind}: curving needs a curving backend")
         if ("linear-stability" in self.analyses) != bool(self.linear_models):
             raise ValueError(f"{self.kind}: linear-stability needs linear models and only it")
         if (isinstance(self.default_linear_model, str)
@@ -123,6 +134,38 @@ def _locomotive(spec: Any, _truck: Any, assumptions: Assumptions) -> LinearModel
     return locomotive.locomotive(spec, assumptions).linear_system()
 
 
+ASSEMBLED_CURVING_FIELDS = frozenset({
+    "degree_of_curve", "radius", "superelevation", "speed", "cant_deficiency",
+    "carbody_lateral_force"})
+"""What the whole assembled vehicle's curving equilibrium takes (no drive torque, coupler
+force, misalignment or front/rear coupling option yet: ``solver.curving.assembled``)."""
+
+
+def _truck_curving(spec: Any, condition: Any, sweep: Any) -> Any:
+    """App. H's front and rear truck under half carbodies."""
+    from solver.curving.analysis import truck_curving
+
+    return truck_curving(spec, condition, sweep)
+
+
+def _freight_car_curving(spec: Any, condition: Any, sweep: Any) -> Any:
+    """The assembled freight25 car as one equilibrium; its trucks are the bolsters."""
+    from solver.assembly import three_piece
+    from solver.curving import assembled
+
+    return assembled.analyze(spec, three_piece.freight_car(spec), condition,
+                             truck_frame="bolster", sweep=sweep)
+
+
+def _locomotive_curving(spec: Any, condition: Any, sweep: Any) -> Any:
+    """The assembled loco17/loco21 as one equilibrium."""
+    from solver.assembly import locomotive
+    from solver.curving import assembled
+
+    return assembled.analyze(spec, locomotive.locomotive(spec), condition,
+                             truck_frame="truck", sweep=sweep)
+
+
 LOCOMOTIVE_MODELS = {"loco17": 2, "loco21": 3}
 """Locomotive model name -> axles per truck it represents."""
 
@@ -147,7 +190,7 @@ FAMILIES: dict[str, Family] = {f.kind: f for f in (
         "generic-truck", "MIT generic truck", "Wormley, Hedrick, Nagurka (1984) App. C-E, H",
         VehicleSpec, "mit-conventional-new",
         frozenset({"linear-stability", "curving"}),
-        {"truck6": _truck6, "vehicle15": _vehicle15}, "truck6"),
+        {"truck6": _truck6, "vehicle15": _vehicle15}, "truck6", curving=_truck_curving),
     Family(
         "three-piece-freight", "Kanoje freight wagon",
         "Kanoje, Sharma, Harsha (2017), linearised about the centred state",
@@ -158,15 +201,17 @@ FAMILIES: dict[str, Family] = {f.kind: f for f in (
         "three-piece-freight-car", "Garg freight car",
         "Garg & Dukkipati ch. 7, 25-DOF three-piece-truck freight car",
         ThreePieceFreightCarSpec, "freight-three-piece",
-        frozenset({"linear-stability"}),
-        {"freight25": _freight25}, "freight25"),
+        frozenset({"linear-stability", "curving"}),
+        {"freight25": _freight25}, "freight25", curving=_freight_car_curving,
+        curving_fields=ASSEMBLED_CURVING_FIELDS),
     Family(
         "locomotive", "locomotive", "Garg & Dukkipati ch. 7, Tables 7.2/7.3",
         LocomotiveSpec, "locomotive-4axle",
-        frozenset({"linear-stability"}),
+        frozenset({"linear-stability", "curving"}),
         {name: _locomotive for name in LOCOMOTIVE_MODELS},
         lambda spec: "loco17" if spec.axles_per_truck == 2 else "loco21",
-        _locomotive_fits),
+        _locomotive_fits, curving=_locomotive_curving,
+        curving_fields=ASSEMBLED_CURVING_FIELDS),
 )}
 """Every family by its ``kind``: the only list of what a family supports."""
 

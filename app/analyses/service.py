@@ -22,7 +22,7 @@ from app.db.tables import Analysis, Job, new_id
 from app.errors import NotFound
 from app.queue import jobs
 from app.settings import Settings
-from app.vehicles import check_spec_family, with_resolved_model
+from app.vehicles import check_curve_condition, check_spec_family, with_resolved_model
 
 KINDS = {StabilityRequest: "stability", CurvingRequest: "curving"}
 
@@ -35,6 +35,8 @@ def submit(db: Database, settings: Settings,
     spec = request.resolve()
     check_spec_family(kind, getattr(request.options, "method", "linear"), spec,
                       getattr(request.options, "model", None))
+    if isinstance(request, CurvingRequest):
+        check_curve_condition(spec, request.options)
     options = with_resolved_model(request.options, spec).model_dump()
     now = time.time()
     with db.write_session() as session:

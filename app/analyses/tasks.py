@@ -16,7 +16,7 @@ from app.vehicles import Vehicle, as_vehicle
 from solver import curving, nonlinear, stability
 from solver.nonlinear.options import NonlinearOptions
 from solver.options import StabilityOptions
-from solver.spec import SpecError, VehicleSpec, spec_class
+from solver.spec import SpecError, spec_class
 from solver.spec.freight import FreightWagonSpec
 
 
@@ -58,8 +58,9 @@ def run_curving(claim: Claim, db: Database) -> dict[str, Any]:
     spec, stored = _load(claim, db)
     condition = curving.CurveCondition.model_validate(stored)
     try:
-        # submission (check_spec_family) only queues curving for generic-truck vehicles
-        result = curving.analyze(cast(VehicleSpec, spec), **condition.arguments())
+        # submission (check_spec_family, check_curve_condition) only queues curving the
+        # spec's family runs, with the condition fields it takes
+        result = curving.analyze(spec, condition)
     except curving.CurvingConvergenceError as exc:
         raise PermanentJobError("no_equilibrium", f"no curving equilibrium: {exc}") from None
     except ValueError as exc:

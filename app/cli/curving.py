@@ -1,10 +1,11 @@
-"""``raildyn curving``: steady-state curving of a preset or spec file (MIT Ch. 4)."""
+"""``raildyn curving``: steady-state curving of a preset or spec file (MIT Ch. 4; the
+locomotives and Garg's freight car as whole assembled vehicles)."""
 
 from __future__ import annotations
 
 import json
 import math
-from typing import TYPE_CHECKING, Annotated, cast
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -13,7 +14,6 @@ from app.cli.output import Column, echo, print_table, quantity
 
 if TYPE_CHECKING:  # the command imports the solver lazily (start-up time); these are types
     from solver.curving.result import CurvingResult
-    from solver.spec import VehicleSpec
 
 
 def _trucks_columns(units: Units) -> list[Column]:
@@ -39,6 +39,8 @@ def curving_command(
     speed: Annotated[str | None, typer.Option(help="e.g. '34 mph'")] = None,
     drive_torque: Annotated[str, typer.Option(help="Traction torque per wheelset")] = "0 N*m",
     buff_force: Annotated[str, typer.Option(help="Compressive coupler force")] = "0 N",
+    carbody_lateral_force: Annotated[str, typer.Option(
+        help="Lateral force on each half carbody, + towards the outer rail")] = "0 N",
     coupler_distance: Annotated[str | None, typer.Option(
         help="Coupler pivot distance from the carbody centre (default 1.25 × l_s)")] = None,
     misalignment: Annotated[list[str] | None, typer.Option(
@@ -60,16 +62,16 @@ def curving_command(
         families.require(loaded, "curving")
     except families.UnsupportedAnalysis as exc:
         raise typer.BadParameter(exc.message, param_hint="PRESET_OR_SPEC_FILE") from None
-    spec = cast("VehicleSpec", loaded)  # the curving family's spec class (solver.families)
     curve = {name: value for name, value in (("degree_of_curve", degree_of_curve),
                                              ("radius", radius)) if value is not None}
     try:
         condition = curving.CurveCondition(
             **curve, superelevation=superelevation, cant_deficiency=cant_deficiency,
             speed=speed, drive_torque=drive_torque, buff_force=buff_force,
+            carbody_lateral_force=carbody_lateral_force,
             coupler_distance=coupler_distance,
             misalignment=parse_assignments(misalignment or []), coupled=coupled)
-        result = curving.analyze(spec, **condition.arguments())
+        result = curving.analyze(loaded, condition)
     except ValidationError as exc:
         raise typer.BadParameter("; ".join(
             f"{'.'.join(map(str, e['loc'])) or 'curve'}: "

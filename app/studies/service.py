@@ -30,7 +30,12 @@ from app.studies.schemas import (
     StudyRequest,
     StudySummary,
 )
-from app.vehicles import Vehicle, check_spec_family, with_resolved_model
+from app.vehicles import (
+    Vehicle,
+    check_curve_condition,
+    check_spec_family,
+    with_resolved_model,
+)
 from solver.options import NonlinearOptions
 from solver.studies import StudyOptions
 
@@ -68,6 +73,8 @@ def resolve(request: StudyRequest, max_points: int | None = None) -> ResolvedStu
     check_spec_family("curving" if request.kind in ("curving", "tradeoff") else "stability",
                       options.stability.method, base, getattr(options.stability, "model", None),
                       where="options.stability.")
+    if request.kind in ("curving", "tradeoff") and options.curving is not None:
+        check_curve_condition(base, options.curving, where="options.curving.")
     options = options.model_copy(update={
         "stability": with_resolved_model(options.stability, base)})
     if options.solve_for is not None:

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import cast
+from typing import Any, cast
 
 import numpy as np
 
 from solver.contact.patches import patches
 from solver.contact.table import JUMP, ConstraintTable
 from solver.contact.tables import pair_table
+from solver.curving.condition import CurveCondition, Misalignment
 from solver.curving.contact import ContactArrays, CreepCoefficientSet
 from solver.curving.result import (
     ContactType,
@@ -168,52 +169,106 @@ class Sweep:
     geometry: ContactGeometry | None = None
     starts: dict[int, np.ndarray] = field(default_factory=dict)
     """Scaled unknowns of the last equilibrium per truck sign (+1 front, -1 rear)."""
+    contacts: dict[tuple[float, float], WheelsetContactModel] = field(default_factory=dict)
+    """The assembled families' profile contact per (axle load, load shift)
+    (``solver.curving.assembled``)."""
 
 
-def analyze(spec: VehicleSpec, *, degree_of_curve: float | None = None,
-            radius: float | None = None, superelevation: float = 0.0,
-            cant_deficiency: float | None = None, speed: float | None = None,
-            drive_torque: float = 0.0, carbody_lateral_force: float = 0.0,
-            buff_force: float = 0.0, coupler_distance: float | None = None,
-            misalignment: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
-            coupled: bool = False, sweep: Sweep | None = None) -> CurvingResult:
+def analyze(spec: Any, condition: CurveCondition | None = None, *,
+            sweep: Sweep | None = None, **keywords: Any) -> CurvingResult:
+    """Steady-state curving of ``spec`` on ``condition``, by the spec's family
+    (``solver.families``: the MIT generic truck by App. H's front and rear truck models,
+    :func:`truck_curving`; the locomotives and Garg's freight car as whole assembled
+    vehicles, ``solver.curving.assembled``).
+
+    The keyword form ``analyze(spec, degree_of_curve=10, ...)`` takes the fields of
+    :class:`CurveCondition` as SI numbers (``misalignment`` also as the tuple
+    (y1m, ψ1m, y2m, ψ2m)) and builds the condition from them. ``sweep`` carries what one
+    point of a study hands to the next (:class:`Sweep`; it is updated). Raises
+    :class:`solver.families.UnsupportedAnalysis` for a family without curving, SpecError
+    for a condition field the family's solver does not take and
+    :class:`solver.curving.truck.CurvingConvergenceError` if no equilibrium is found.
+    """
+    from solver import families
+
+    if condition is None:
+        condition = _keyword_condition(keywords)
+    elif keywords:
+        raise TypeError(f"give the condition or keywords, not both ({', '.join(keywords)})")
+    check_condition(spec, condition)
+    backend = families.require(spec, "curving").curving
+    # require() has checked that the family supports curving: it has a backend
+    return cast(CurvingResult, cast(families.CurvingBackend, backend)(
+        spec, condition, Sweep() if sweep is None else sweep))
+
+
+def check_condition(spec: Any, condition: CurveCondition) -> None:
+    """The spec's family must run curving (:class:`solver.families.UnsupportedAnalysis`)
+    and take every field of ``condition`` away from its default (``Family.curving_fields``;
+    SpecError naming each field it does not take)."""
+    from solver import families
+
+    found = families.require(spec, "curving")
+    if found.curving_fields is None:
+        return
+    taken = found.curving_fields | {"kind"}
+    errors = [(name, f"curving of the {found.title} does not take {name} yet (the "
+                     f"{families.FAMILIES[families.DEFAULT_KIND].title} does); leave it at "
+                     f"its default {info.get_default(call_default_factory=True)!r}")
+              for name, info in CurveCondition.model_fields.items()
+              if name not in taken
+              and getattr(condition, name) != info.get_default(call_default_factory=True)]
+    if errors:
+        raise SpecError(errors)
+
+
+def _keyword_condition(keywords: dict[str, Any]) -> CurveCondition:
+    """The :class:`CurveCondition` of :func:`analyze`'s keyword form."""
+    misalignment = keywords.get("misalignment")
+    if isinstance(misalignment, (tuple, list)):
+        keywords = {**keywords, "misalignment": dict(zip(Misalignment.model_fields,
+                                                         misalignment, strict=True))}
+    return CurveCondition(**keywords)
+
+
+def truck_curving(spec: VehicleSpec, condition: CurveCondition,
+                  sweep: Sweep | None = None) -> CurvingResult:
     """Front and rear truck equilibrium on a curve (half-carbody models, App. H.1.1).
 
-    Give the curve by ``degree_of_curve`` (degrees) or ``radius`` (m), and the running
-    condition by ``cant_deficiency`` (rad) or ``speed`` (m/s) with ``superelevation`` (rad);
-    neither means balanced running. ``drive_torque`` (N·m, traction positive) acts on every
-    wheelset, ``carbody_lateral_force`` (N) on each half carbody. ``buff_force`` (N,
-    compressive positive) in couplers at ``coupler_distance`` (m) from the carbody centre
-    (default: 1.25 × l_s) pushes each carbody end outwards by F_b·L_c/R: between cars on a
-    curve the coupler lies along the chord, turned L_c/R from the carbody axis (small
-    angles, identical neighbours). ``misalignment`` =
-    (y1m m, ψ1m rad, y2m m, ψ2m rad) offsets the wheelsets of both trucks (Fig. H.8).
-    ``coupled`` iterates the front/rear coupling through the carbody (H-1..H-3) instead of
-    the decoupled half-carbody solution. ``sweep`` carries the contact geometry and the
-    last equilibria from one point of a study to the next (:class:`Sweep`; it is updated).
-    Raises :class:`solver.curving.truck.CurvingConvergenceError` if no equilibrium is found.
+    The curve is the condition's degree of curve or radius, the running condition its
+    cant deficiency or speed with the superelevation; neither means balanced running.
+    ``drive_torque`` (N·m, traction positive) acts on every wheelset,
+    ``carbody_lateral_force`` (N) on each half carbody. ``buff_force`` (N, compressive
+    positive) in couplers at ``coupler_distance`` (m) from the carbody centre (default:
+    1.25 × l_s) pushes each carbody end outwards by F_b·L_c/R: between cars on a curve the
+    coupler lies along the chord, turned L_c/R from the carbody axis (small angles,
+    identical neighbours). ``misalignment`` offsets the wheelsets of both trucks
+    (Fig. H.8). ``coupled`` iterates the front/rear coupling through the carbody
+    (H-1..H-3) instead of the decoupled half-carbody solution. ``sweep`` carries the
+    contact geometry and the last equilibria from one point of a study to the next
+    (:class:`Sweep`; it is updated). Raises
+    :class:`solver.curving.truck.CurvingConvergenceError` if no equilibrium is found.
     """
-    condition = curve(degree_of_curve=degree_of_curve, radius=radius,
-                      superelevation=superelevation, cant_deficiency=cant_deficiency,
-                      speed=speed)
+    track = curve(degree_of_curve=condition.degree_of_curve, radius=condition.radius,
+                  superelevation=condition.superelevation,
+                  cant_deficiency=condition.cant_deficiency, speed=condition.speed)
     sweep = Sweep() if sweep is None else sweep
     sweep.geometry = ContactGeometry.of(spec, sweep.geometry)
-    model = contact_model(spec, condition, drive_torque, sweep.geometry)
+    model = contact_model(spec, track, condition.drive_torque, sweep.geometry)
     reach = (COUPLER_REACH * spec.carbody.truck_center_half_distance
-             if coupler_distance is None else coupler_distance)
-    coupler = buff_force * reach * condition.curvature
-    inputs = TruckInputs(misalignment=cast("tuple[float, float, float, float]",
-                                           tuple(misalignment)),
-                         carbody_lateral_force=carbody_lateral_force + coupler)
-    states = (_coupled_states if coupled else _decoupled_states)(spec, condition, model, inputs,
-                                                                 sweep.starts)
+             if condition.coupler_distance is None else condition.coupler_distance)
+    coupler = condition.buff_force * reach * track.curvature
+    inputs = TruckInputs(misalignment=condition.misalignment.as_tuple(),
+                         carbody_lateral_force=condition.carbody_lateral_force + coupler)
+    solve = _coupled_states if condition.coupled else _decoupled_states
+    states = solve(spec, track, model, inputs, sweep.starts)
     sweep.starts.update({1: states[0].unknowns, -1: states[1].unknowns})
-    trucks = [_truck_result(spec, condition, position, state, model.drive_torque)
+    trucks = [_truck_result(spec, track, position, state, model.drive_torque)
               for position, state in zip(("front", "rear"), states)]
     return CurvingResult(
-        radius=None if condition.tangent else condition.radius,
-        degree_of_curve=condition.degree_of_curve,
-        cant_deficiency=condition.cant_deficiency, speed=condition.speed,
+        radius=None if track.tangent else track.radius,
+        degree_of_curve=track.degree_of_curve,
+        cant_deficiency=track.cant_deficiency, speed=track.speed,
         flanging_wheel_work=trucks[0].flanging_wheel_work, total_work=trucks[0].total_work,
         trucks=trucks,
     )
@@ -268,7 +323,8 @@ def _truck_result(spec: VehicleSpec, condition: Curve, position: str,
             primary_lateral_stroke=w.lateral - (state.truck_lateral + x * state.truck_yaw),
             primary_longitudinal_stroke=dp * (yaw_in_truck - state.truck_yaw),
         ))
-        wheels += [_wheel_result(spec, w, index + 1, side) for side in (0, 1)]
+        wheels += [wheel_result(spec.wheel_rail.friction_coefficient, w, index + 1, side)
+                   for side in (0, 1)]
     return TruckResult(
         position=position,
         flanging_wheel_work=float(state.wheelsets[0].patches.work[0].sum()),
@@ -281,7 +337,8 @@ def _truck_result(spec: VehicleSpec, condition: Curve, position: str,
     )
 
 
-def _wheel_result(spec: VehicleSpec, w: WheelsetState, wheelset: int, side: int) -> WheelResult:
+def wheel_result(friction: float, w: WheelsetState, wheelset: int, side: int) -> WheelResult:
+    """One wheel's report (``side`` 0 left, 1 right); ``friction`` enters Nadal's limit."""
     f = w.patches
     load_share = f.normal_load[side] / max(f.normal_load[side].sum(), 1e-9)
     loaded = [r for r in (0, 1) if load_share[r] > LOADED]
@@ -291,7 +348,7 @@ def _wheel_result(spec: VehicleSpec, w: WheelsetState, wheelset: int, side: int)
     lateral = float(f.force[side, :, 1].sum())
     vertical = float(f.force[side, :, 2].sum())
     delta = max((track_angle[side, r] for r in loaded), default=0.0)
-    mu = spec.wheel_rail.friction_coefficient
+    mu = friction
     patches = [
         PatchResult(
             region=REGIONS[r], normal_force=float(f.normal_load[side, r]),

@@ -116,6 +116,10 @@ class CurveCondition(BaseModel):
     drive_torque: NewtonMeters = Field(
         default=0.0, gt=-1e6, lt=1e6,
         description="Traction (+) or braking (-) torque on every wheelset, N·m")
+    carbody_lateral_force: Newtons = Field(
+        default=0.0, gt=-1e7, lt=1e7,
+        description="Lateral force on each half carbody, N (+ towards the outer, left rail "
+                    "of the right-hand curve; App. H's F_c)")
     buff_force: Newtons = Field(
         default=0.0, gt=-1e7, lt=1e7,
         description="Compressive (+) coupler force at each carbody end, N (pushes the ends "

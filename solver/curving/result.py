@@ -28,7 +28,8 @@ class PatchResult(BaseModel):
 class WheelResult(BaseModel):
     """One wheel: its patches, resultant forces and the derailment quotient."""
 
-    wheelset: int = Field(description="1 = lead, 2 = trailing wheelset of the truck")
+    wheelset: int = Field(description="Wheelset of the truck counted from its lead (1), "
+                                      "rearwards")
     side: Literal["left", "right"] = Field(description="left = outer (high) rail")
     contact: ContactType = Field(description="Contact type")
     lateral_force: float = Field(description="Lateral force of the rail on the wheel, N (+ left)")
@@ -47,32 +48,45 @@ class WheelsetResult(BaseModel):
     angle_of_attack: float = Field(description="Yaw relative to the local radial line, rad")
     spin_perturbation: float = Field(description="β: Ω = (1+β)V/r0, -")
     rail_displacement: list[float] = Field(description="Left, right rail lateral deflection, m")
-    primary_lateral_stroke: float = Field(description="Primary lateral deflection, m")
-    primary_longitudinal_stroke: float = Field(
-        description="Primary longitudinal deflection at the axlebox, d_p·(ψ_w - ψ_T), m")
+    primary_lateral_stroke: float | None = Field(
+        description="Primary lateral deflection, m; null for the whole assembled vehicles "
+                    "(locomotives, freight car), which do not report it yet")
+    primary_longitudinal_stroke: float | None = Field(
+        description="Primary longitudinal deflection at the axlebox, d_p·(ψ_w - ψ_T), m; null "
+                    "for the whole assembled vehicles")
 
 
 class TruckResult(BaseModel):
-    """One truck with the half carbody above it."""
+    """One truck with the half carbody above it (App. H), or one truck of a whole
+    assembled vehicle."""
 
     position: Literal["front", "rear"] = Field(description="Truck of the vehicle")
     flanging_wheel_work: float = Field(description="Work at the lead wheelset's left wheel, N")
-    total_work: float = Field(description="Work of all four wheels, N (= J/m)")
+    total_work: float = Field(description="Work of all the truck's wheels, N (= J/m)")
     power: float = Field(description="Total work × speed, W")
-    truck_lateral: float = Field(description="Truck lateral offset (truck reference), m")
-    truck_yaw: float = Field(description="Truck yaw (truck reference), rad")
-    secondary_yaw_torque: float = Field(description="Secondary yaw torque on the truck, N·m")
-    wheelsets: list[WheelsetResult] = Field(description="Lead, trailing wheelset")
-    wheels: list[WheelResult] = Field(description="1L, 1R, 2L, 2R")
+    truck_lateral: float = Field(
+        description="Truck lateral offset, m (App. H: from the wheelsets' chord; assembled "
+                    "vehicles: the truck frame's (freight car: bolster's) from the track)")
+    truck_yaw: float = Field(
+        description="Truck yaw, rad (App. H: truck reference; assembled vehicles: the "
+                    "frame's (bolster's) from the local tangent)")
+    secondary_yaw_torque: float | None = Field(
+        description="Secondary yaw torque on the truck, N·m; null for the whole assembled "
+                    "vehicles, which do not report it yet")
+    wheelsets: list[WheelsetResult] = Field(description="The truck's wheelsets, lead first")
+    wheels: list[WheelResult] = Field(description="1L, 1R, 2L, 2R (, 3L, 3R)")
     power_balance_error: float = Field(
         description="|work - external power/V| / work over the wheelsets (F-33 check), -")
     continuation_steps: int = Field(description="Curvature steps the solver needed")
 
 
 class CurvingResult(BaseModel):
-    """Steady-state curving of the front and rear truck (decoupled half-carbody models)."""
+    """Steady-state curving of the front and rear truck (the MIT truck: decoupled
+    half-carbody models; the other families: one whole-vehicle equilibrium)."""
 
     type: Literal["curving"] = Field(default="curving", description="Result type (discriminator)")
+    family: str = Field(default="generic-truck",
+                        description="Spec kind of the vehicle (solver.families) that was solved")
 
     radius: float | None = Field(description="Curve radius, m; null on tangent track")
     degree_of_curve: float = Field(description="D = 2 asin(50 ft / R), deg; 0 on tangent track")

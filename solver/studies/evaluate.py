@@ -4,8 +4,9 @@
   (``solver.stability.critical_speeds``).
 * ``curving``: flanging-wheel and total work, lead-wheelset angle of attack, flanging
   wheel's L/V and power of the front truck, and work and power of the rear truck
-  (``solver.curving.analyze``), per point, each solve starting from the previous point's
-  equilibrium (a warm start along the study's axis).
+  (``solver.curving.analyze``, any family that runs curving), per point; the MIT truck's
+  solves start from the previous point's equilibrium (a warm start along the study's
+  axis), the assembled vehicles' reuse its contact models.
 * ``tradeoff``: both of the above at every point (Chapter 5's work vs critical speed).
 * ``target``: the value of one spec field that gives the point's target critical speed
   (``solver.stability.solve_for_critical_speed``, how Tables 5.1 and 5.2 were made).
@@ -24,7 +25,7 @@ from solver import curving, stability
 from solver.curving.analysis import Sweep
 from solver.curving.condition import CONDITION_AXES, CurveCondition
 from solver.options import LinearOptions, NonlinearOptions
-from solver.spec import SpecError, SpecModel, VehicleSpec
+from solver.spec import SpecError, SpecModel
 from solver.studies.options import SolveFor, StudyOptions
 
 if TYPE_CHECKING:
@@ -151,16 +152,15 @@ def _curving(specs: dict[int, SpecModel], rows: list[dict[str, Any]], curve: Cur
     for k, spec in specs.items():
         changes = {name.split(".", 1)[1]: value for name, value in rows[k]["point"].items()
                    if name in CURVE_FIELDS}
-        # curving is the generic truck's model (VehicleSpec)
-        rows[k].update(_curving_outputs(cast(VehicleSpec, spec), curve, changes, sweep))
+        rows[k].update(_curving_outputs(spec, curve, changes, sweep))
         progress(1)
 
 
-def _curving_outputs(spec: VehicleSpec, curve: CurveCondition,
+def _curving_outputs(spec: SpecModel, curve: CurveCondition,
                      changes: dict[str, float], sweep: Sweep) -> dict[str, Any]:
     """The curving outputs of one point, or its error."""
     try:
-        result = curving.analyze(spec, **curve.at(changes).arguments(), sweep=sweep)
+        result = curving.analyze(spec, curve.at(changes), sweep=sweep)
     except (curving.CurvingConvergenceError, SpecError, ValueError) as exc:
         return {"error": f"curving: {exc}"}
     front, rear = result.trucks

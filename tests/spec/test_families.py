@@ -63,20 +63,20 @@ def test_every_linear_model_of_every_family_builds(kind):
 
 
 def test_an_unsupported_analysis_names_the_family_and_the_analysis():
-    spec = presets.load("locomotive-4axle")
+    wagon = presets.load("indian-freight-empty")
     with pytest.raises(UnsupportedAnalysis) as caught:
-        families.require(spec, "curving")
+        families.require(wagon, "curving")
     error = caught.value
     assert isinstance(error, SpecError) and isinstance(error, ValueError)
     assert error.errors[0][0] == "kind"
-    for words in ("'locomotive'", "steady-state curving", "generic-truck",
-                  "mit-conventional-new"):
+    for words in ("'three-piece-freight'", "steady-state curving", "generic-truck",
+                  "mit-conventional-new", "locomotive-4axle", "freight-three-piece"):
         assert words in error.message
     with pytest.raises(InvalidInput) as refused:
-        check_spec_family("curving", "linear", spec)
+        check_spec_family("curving", "linear", wagon)
     assert refused.value.errors == [("preset", error.message)]
     with pytest.raises(InvalidInput) as refused:
-        check_spec_family("stability", "nonlinear", spec)
+        check_spec_family("stability", "nonlinear", presets.load("locomotive-4axle"))
     assert refused.value.errors[0][0] == "options.method"
     assert "indian-freight-empty" in refused.value.errors[0][1]
 
@@ -101,7 +101,7 @@ def test_the_checks_follow_the_registry(monkeypatch):
     result = CliRunner().invoke(cli, ["curving", "mit-conventional-new",
                                       "--degree-of-curve", "5"])
     words = " ".join(re.sub("[│╭╮╰╯─]", " ", result.output).split())
-    assert result.exit_code == 2 and "curving (MIT App. H) is not available" in words
+    assert result.exit_code == 2 and "steady-state curving is not available" in words
     assert "curving: no" in _table_row(families.capability_table(), "generic-truck")
 
 

@@ -1,0 +1,86 @@
+"""Curving of the families solved as whole assembled vehicles (locomotives, Garg's freight
+car): the equilibrium of ``solver.assembly.curving.AssembledCurving`` reported as a
+:class:`solver.curving.result.CurvingResult`, one truck per entry.
+
+The specs of these families carry linearised wheel/rail data only, so the contact is the
+built-in S1002/UIC60 pair (1:40, 1435 mm) with Kalker's coefficients of the Hertz ellipses
+at the static wheel load and friction :data:`FRICTION`, rigid rails, the cant-deficiency
+load shift of ``solver.assembly.curving.load_shift`` (docs/validation.md, "Curving of the
+assembled vehicle model"). The vehicle curves right (the left wheel outer), as App. H.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from solver.assembly.curving import AssembledCurving, CurvingState, load_shift, profile_contact
+from solver.assembly.model import VehicleModel
+from solver.curving.analysis import Sweep, power_balance_error, wheel_result
+from solver.curving.condition import CurveCondition
+from solver.curving.result import CurvingResult, TruckResult, WheelsetResult
+from solver.curving.track import Curve, curve
+from solver.curving.wheelset import WheelsetContactModel
+
+WHEEL_PROFILE, RAIL_PROFILE = "s1002", "uic60"
+FRICTION = 0.3
+"""Wheel/rail friction coefficient of the assembled families' curving contact."""
+
+
+def _contact(sweep: Sweep, axle_load: float, shift: float) -> WheelsetContactModel:
+    """The profile contact at these wheel loads, built once per sweep (the contact table's
+    Hertz coefficients take a while)."""
+    key = (axle_load, shift)
+    if key not in sweep.contacts:
+        sweep.contacts[key] = profile_contact(WHEEL_PROFILE, RAIL_PROFILE, axle_load, shift,
+                                              friction=FRICTION)
+    return sweep.contacts[key]
+
+
+def analyze(spec: Any, model: VehicleModel, condition: CurveCondition, *,
+            truck_frame: str, sweep: Sweep | None = None) -> CurvingResult:
+    """The whole-vehicle equilibrium of ``model`` (``spec``'s assembly) on ``condition``;
+    ``truck_frame`` is the prefix of the body numbered per truck whose lateral and yaw are
+    reported as the truck's (e.g. ``truck`` → truck1, truck2). The condition's fields
+    away from their defaults must be among ``solver.families.ASSEMBLED_CURVING_FIELDS``
+    (``solver.curving.analyze`` has checked them). Raises CurvingConvergenceError without
+    an equilibrium; ``sweep`` keeps the contact models for the next point of a study."""
+    track = curve(**condition.model_dump(include={"degree_of_curve", "radius",
+                                                  "superelevation", "cant_deficiency",
+                                                  "speed"}))
+    sweep = Sweep() if sweep is None else sweep
+    shift = load_shift(model, track.cant_deficiency, spec.wheelset.contact_half_distance)
+    contact = _contact(sweep, spec.axle_load, shift)
+    extra = ({"carbody.lateral": 2 * condition.carbody_lateral_force}
+             if condition.carbody_lateral_force else None)
+    state = AssembledCurving(model, contact, track, extra_forces=extra).solve()
+    per_truck = len(model.contacts) // 2
+    trucks = [_truck_result(state, track, position, truck_frame, t, per_truck)
+              for t, position in ((1, "front"), (2, "rear"))]
+    return CurvingResult(
+        family=spec.kind, radius=None if track.tangent else track.radius,
+        degree_of_curve=track.degree_of_curve, cant_deficiency=track.cant_deficiency,
+        speed=track.speed, flanging_wheel_work=trucks[0].flanging_wheel_work,
+        total_work=trucks[0].total_work, trucks=trucks)
+
+
+def _truck_result(state: CurvingState, track: Curve, position: str, frame: str, truck: int,
+                  per_truck: int) -> TruckResult:
+    """One truck's wheelsets (lead first) of the whole-vehicle equilibrium; the truck's
+    lateral and yaw are its frame body's track-relative coordinates."""
+    wheelsets = state.wheelsets[(truck - 1) * per_truck:truck * per_truck]
+    total = float(sum(w.patches.work.sum() for w in wheelsets))
+    return TruckResult(
+        position=position,
+        flanging_wheel_work=float(wheelsets[0].patches.work[0].sum()),
+        total_work=total, power=total * track.speed,
+        truck_lateral=state.coordinates[f"{frame}{truck}.lateral"],
+        truck_yaw=state.coordinates[f"{frame}{truck}.yaw"],
+        secondary_yaw_torque=None,
+        wheelsets=[WheelsetResult(
+            lateral_excursion=w.lateral, angle_of_attack=w.yaw, spin_perturbation=w.spin,
+            rail_displacement=w.rail_displacement.tolist(), primary_lateral_stroke=None,
+            primary_longitudinal_stroke=None) for w in wheelsets],
+        wheels=[wheel_result(FRICTION, w, index + 1, side)
+                for index, w in enumerate(wheelsets) for side in (0, 1)],
+        power_balance_error=power_balance_error(wheelsets, track.curvature, 0.0),
+        continuation_steps=state.continuation_steps)
