@@ -1,0 +1,85 @@
+"""``solver.curving.analyze(spec, condition)`` for every family (issue 26): the registry's
+dispatch, the assembled families' result against the assembled equilibrium itself, the
+refused condition fields and families, and a curving study of a locomotive."""
+
+from __future__ import annotations
+
+import pytest
+
+from solver import curving, families, presets
+from solver.curving import CurveCondition
+from solver.spec import SpecError
+from solver.studies.evaluate import evaluate
+from solver.studies.options import StudyOptions
+from tests.assembly.curving_cases import FamilyCase, condition
+
+ASSEMBLED = ("locomotive-4axle", "locomotive-6axle", "freight-three-piece")
+
+
+@pytest.mark.parametrize("preset", ASSEMBLED)
+def test_assembled_families_report_their_equilibrium(preset):
+    """The CurvingResult carries the whole-vehicle equilibrium of solver.assembly.curving
+    (the cases of docs/validation.md): flanging-wheel work, L/V, lead angle of attack and
+    every wheelset's position, front truck's wheelsets first."""
+    state = FamilyCase(preset).solve(300.0, 0.1)
+    result = curving.analyze(presets.load(preset), CurveCondition(radius=300,
+                                                                  cant_deficiency=0.1))
+    front, rear = result.trucks
+    assert result.family == presets.load(preset).kind
+    assert result.flanging_wheel_work == pytest.approx(state.flanging_wheel_work, rel=1e-9)
+    assert front.wheels[0].l_over_v == pytest.approx(state.l_over_v(), rel=1e-9)
+    assert front.wheelsets[0].angle_of_attack == pytest.approx(state.lead_angle_of_attack,
+                                                               rel=1e-9)
+    reported = [w for truck in result.trucks for w in truck.wheelsets]
+    assert [w.lateral_excursion for w in reported] == pytest.approx(
+        [w.lateral for w in state.wheelsets], rel=1e-9)
+    assert front.total_work + rear.total_work == pytest.approx(state.total_work, rel=1e-9)
+    assert len(front.wheels) == 2 * len(front.wheelsets)
+    assert max(t.power_balance_error for t in result.trucks) < 1e-9
+
+
+def test_carbody_lateral_force_acts_on_the_assembled_carbody():
+    """F on each half carbody is 2F on the whole one: towards the outer rail it pushes the
+    carbody out (the truck frames follow)."""
+    spec = presets.load("locomotive-4axle")
+    free = curving.analyze(spec, CurveCondition(radius=600))
+    pushed = curving.analyze(spec, CurveCondition(radius=600, carbody_lateral_force=20e3))
+    assert pushed.trucks[0].truck_lateral > free.trucks[0].truck_lateral
+
+
+@pytest.mark.parametrize(("field", "value"), [
+    ("drive_torque", 1e3), ("buff_force", 1e5), ("coupler_distance", 10.0),
+    ("misalignment", {"lead_yaw": 2e-3}), ("coupled", True)])
+def test_conditions_the_assembled_solver_does_not_take_are_refused(field, value):
+    spec = presets.load("locomotive-6axle")
+    with pytest.raises(SpecError) as refused:
+        curving.analyze(spec, CurveCondition(radius=300, **{field: value}))
+    assert [path for path, _ in refused.value.errors] == [field]
+    assert "locomotive" in str(refused.value)
+
+
+def test_the_wagon_is_refused_naming_its_family():
+    with pytest.raises(families.UnsupportedAnalysis, match="Kanoje freight wagon"):
+        curving.analyze(presets.load("indian-freight-empty"), CurveCondition(radius=300))
+
+
+def test_the_keyword_form_is_the_condition():
+    spec = presets.load("mit-conventional-new")
+    keywords = curving.analyze(spec, degree_of_curve=5, buff_force=1e5,
+                               misalignment=(0.0, 2e-3, 0.0, 0.0))
+    typed = curving.analyze(spec, CurveCondition(
+        degree_of_curve=5, buff_force=1e5, misalignment={"lead_yaw": 2e-3}))
+    assert keywords == typed
+
+
+def test_a_curving_study_of_a_locomotive():
+    """Work grows with curvature (issue 26's physics check), every point solved."""
+    points = [{"curve.radius": r} for r in (1200.0, 600.0, 300.0)]
+    rows = evaluate("curving", presets.load("locomotive-6axle"), points,
+                    StudyOptions(curving=CurveCondition(radius=300)))
+    assert [row["error"] for row in rows] == [None] * 3
+    works = [row["flanging_wheel_work"] for row in rows]
+    assert works == sorted(works) and works[0] > 0
+    assert rows[-1]["lead_angle_of_attack"] == pytest.approx(
+        FamilyCase("locomotive-6axle").equations(condition(300.0)).solve()
+        .lead_angle_of_attack, rel=1e-9)

@@ -1,0 +1,50 @@
+"""Curving of the assembled families over HTTP (issue 26): a locomotive and Garg's freight
+car through the real server and its worker, the fields they do not take refused with a 422,
+the wagon refused naming its family."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.service.harness import wait_until
+
+pytestmark = pytest.mark.timeout(240)
+
+
+def _finished(live_server, response) -> dict:
+    assert response.status_code == 202, response.text
+    done: dict = wait_until(
+        lambda: (b := live_server.client.get(response.headers["location"]).json())
+        ["status"] in ("succeeded", "failed") and b, 180, "the curving job")
+    assert done["status"] == "succeeded", done["error"]
+    return done
+
+
+@pytest.mark.parametrize(("preset", "kind", "wheelsets"), [
+    ("locomotive-6axle", "locomotive", 3), ("freight-three-piece", "three-piece-freight-car", 2)])
+def test_assembled_family_curves_through_the_service(live_server, preset, kind, wheelsets):
+    response = live_server.client.post("/analyses/curving", json={
+        "preset": preset, "options": {"radius": "300 m", "cant_deficiency": "75 mm"}})
+    result = _finished(live_server, response)["result"]
+    assert result["type"] == "curving" and result["family"] == kind
+    front = result["trucks"][0]
+    assert len(front["wheelsets"]) == wheelsets and len(front["wheels"]) == 2 * wheelsets
+    assert 0 < result["flanging_wheel_work"] <= result["total_work"]
+    assert front["wheels"][0]["l_over_v"] > 0 and front["wheelsets"][0]["angle_of_attack"] > 0
+    assert front["secondary_yaw_torque"] is None
+
+
+def test_fields_the_assembled_solver_does_not_take_are_a_422(live_server):
+    response = live_server.client.post("/analyses/curving", json={
+        "preset": "locomotive-4axle",
+        "options": {"radius": 300, "drive_torque": "5 kN*m", "coupled": True}})
+    assert response.status_code == 422, response.text
+    fields = {e["field"] for e in response.json()["errors"]}
+    assert fields == {"options.drive_torque", "options.coupled"}
+
+
+def test_the_wagon_is_refused_naming_its_family(live_server):
+    response = live_server.client.post("/analyses/curving", json={
+        "preset": "indian-freight-empty", "options": {"radius": 300}})
+    assert response.status_code == 422
+    assert "Kanoje freight wagon" in response.text
