@@ -227,10 +227,11 @@ def _add_coexisting(axis: Axes, other: CoexistingHunting) -> None:
 
 
 def curving_positions(result: CurvingResult, units: UnitSystem = "si") -> Figure:
-    """Wheelset lateral excursion, angle of attack and wheel lateral forces of both trucks."""
+    """Wheelset lateral excursion, angle of attack and wheel lateral forces of both trucks
+    (two or three wheelsets each)."""
     fig = new_figure(8.0, 4.5)
     position, forces = fig.subplots(1, 2)
-    labels = [f"{t.position} {i + 1}" for t in result.trucks for i in range(2)]
+    labels = [f"{t.position} {i + 1}" for t in result.trucks for i in range(len(t.wheelsets))]
     excursion = [w.lateral_excursion for t in result.trucks for w in t.wheelsets]
     attack = [w.angle_of_attack for t in result.trucks for w in t.wheelsets]
     x = np.arange(len(labels))
@@ -245,8 +246,17 @@ def curving_positions(result: CurvingResult, units: UnitSystem = "si") -> Figure
     forces.bar(range(len(wheels)), FORCE([w.lateral_force for w in wheels], units), color="C2")
     forces.set_xticks(range(len(wheels)), names, fontsize=8)
     forces.set_ylabel(f"lateral force on wheel [{FORCE.label(units)}]")
-    forces.set_title(f"{result.degree_of_curve:.1f}° curve")
+    forces.set_title(_curve_title(result))
     return fig
+
+
+def _curve_title(result: CurvingResult) -> str:
+    """The curve in words: tangent track, or the degree of curve (MIT truck) or radius."""
+    if result.radius is None:
+        return "tangent track"
+    if result.family == "generic-truck":
+        return f"{result.degree_of_curve:.1f}° curve"
+    return f"R = {result.radius:.0f} m curve"
 
 
 def work_per_patch(result: CurvingResult, units: UnitSystem = "si") -> Figure:
@@ -255,7 +265,8 @@ def work_per_patch(result: CurvingResult, units: UnitSystem = "si") -> Figure:
     fig = new_figure()
     ax = fig.add_subplot()
     wheels = [(t.position[0], w) for t in result.trucks for w in t.wheels]
-    x = np.array([i + i // 4 for i in range(len(wheels))], dtype=float)
+    per_truck = len(result.trucks[0].wheels)  # a gap between the trucks
+    x = np.array([i + i // per_truck for i in range(len(wheels))], dtype=float)
     def work(region: str) -> npt.NDArray[np.float64]:
         return WORK([sum(p.work for p in w.patches if p.region == region) for _, w in wheels],
                     units)
@@ -266,7 +277,7 @@ def work_per_patch(result: CurvingResult, units: UnitSystem = "si") -> Figure:
     ax.set_xticks(x, [f"{truck}{w.wheelset}{w.side[0].upper()}" for truck, w in wheels], fontsize=8)
     ax.set_ylabel(f"work [{WORK.label(units)}]")
     ax.legend()
-    ax.set_title(f"Contact-patch work, {result.degree_of_curve:.1f}° curve "
+    ax.set_title(f"Contact-patch work, {_curve_title(result)} "
                  f"(front truck total {WORK(result.total_work, units):.1f} {WORK.label(units)})")
     return fig
 

@@ -33,6 +33,17 @@ def test_curving_plots_render(curving_result, name):
     assert render(figure, "png").startswith(b"\x89PNG")
 
 
+@pytest.mark.parametrize("name", sorted(PLOTS["curving"]))
+def test_curving_plots_of_a_six_axle_locomotive_render(name):
+    """Three wheelsets per truck, a radius rather than a degree of curve in the title."""
+    result = curving.analyze(presets.load("locomotive-6axle"),
+                             curving.CurveCondition(radius=300))
+    figure = analysis_plots(result, "si")[name].draw()
+    assert "R = 300 m" in " ".join(ax.get_title() for ax in figure.axes)
+    assert max(len(ax.get_xticklabels()) for ax in figure.axes) == 12  # 12 wheels
+    assert render(figure, "png").startswith(b"\x89PNG")
+
+
 def test_imperial_display_converts_exactly():
     assert float(SPEED(0.44704, "imperial")) == pytest.approx(1.0)
     assert float(WORK(4.4482216152605, "imperial")) == pytest.approx(1.0)

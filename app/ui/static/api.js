@@ -143,10 +143,11 @@ export function truck(result, index) {
     flangingWork: t.flanging_wheel_work,
     totalWork: t.total_work,
     power: t.power,
-    flangingLV: t.wheels[0].l_over_v,  // wheels: 1L, 1R, 2L, 2R; 1L flanges (outer rail)
+    flangingLV: t.wheels[0].l_over_v,  // wheels: 1L, 1R, 2L, 2R (, 3L, 3R); 1L flanges
     nadalLimit: t.wheels[0].nadal_limit,
     leadAngleOfAttack: t.wheelsets[0].angle_of_attack,
-    trailAngleOfAttack: t.wheelsets[1].angle_of_attack,
+    // the truck's last wheelset (the third of a six-axle locomotive's truck)
+    trailAngleOfAttack: t.wheelsets[t.wheelsets.length - 1].angle_of_attack,
   };
 }
 
