@@ -81,6 +81,8 @@ class CurvingState:
     residual: float
     continuation_steps: int
     power_balance_error: float
+    unknowns: Array | None = None
+    """The scaled unknowns of the equilibrium (a warm start for a neighbouring one)."""
 
     @property
     def flanging_wheel_work(self) -> float:
@@ -291,12 +293,20 @@ class AssembledCurving:
             return fallback.x, fallback_worst
         return solution, worst
 
-    def solve(self, first_step: float = 3e-3, smallest_fraction: float = 1 / 256
-              ) -> CurvingState:
+    def solve(self, first_step: float = 3e-3, smallest_fraction: float = 1 / 256,
+              start: Array | None = None) -> CurvingState:
         """Continuation in |κ| from tangent track, steps of at most ``first_step`` (1/m)
         growing by half after a success and halving after a failure; raises
-        :class:`CurvingConvergenceError` with the curvature reached if the path ends."""
+        :class:`CurvingConvergenceError` with the curvature reached if the path ends.
+        ``start`` (:attr:`CurvingState.unknowns` of a neighbouring equilibrium, e.g. the
+        previous point of a study): Newton at the full curvature from there first, the
+        continuation only if that does not converge (as ``solver.curving.truck``'s warm
+        start; where the equilibrium is not unique it stays on the neighbour's branch)."""
         target = self.curvature
+        if start is not None and start.shape == (self.size,) and self._on_table(start):
+            solution, worst = self._root(start, target, POLISH_TOLERANCE)
+            if worst < NEWTON_TOLERANCE:
+                return self.state(solution, 1, worst)
         x, reached, steps = self.initial_guess(), 0.0, 0
         step = min(abs(target), first_step)
         worst = 0.0
@@ -336,4 +346,5 @@ class AssembledCurving:
             wheelsets=wheelsets, residual=residual,
             continuation_steps=steps,
             power_balance_error=power_balance_error(wheelsets, self.curvature,
-                                                    self.contact.drive_torque))
+                                                    self.contact.drive_torque),
+            unknowns=x.copy())

@@ -168,7 +168,8 @@ class Sweep:
 
     geometry: ContactGeometry | None = None
     starts: dict[int, np.ndarray] = field(default_factory=dict)
-    """Scaled unknowns of the last equilibrium per truck sign (+1 front, -1 rear)."""
+    """Scaled unknowns of the last equilibrium per truck sign (+1 front, -1 rear; 0 the
+    whole assembled vehicle, ``solver.curving.assembled``)."""
     contacts: dict[tuple[float, float], WheelsetContactModel] = field(default_factory=dict)
     """The assembled families' profile contact per (axle load, load shift)
     (``solver.curving.assembled``)."""

@@ -24,6 +24,9 @@ from solver.curving.wheelset import WheelsetContactModel
 WHEEL_PROFILE, RAIL_PROFILE = "s1002", "uic60"
 FRICTION = 0.3
 """Wheel/rail friction coefficient of the assembled families' curving contact."""
+WHOLE_VEHICLE = 0
+"""Key of the whole vehicle's last equilibrium in ``Sweep.starts`` (App. H's trucks are
++1 and -1)."""
 
 
 def _contact(sweep: Sweep, axle_load: float, shift: float) -> WheelsetContactModel:
@@ -43,7 +46,8 @@ def analyze(spec: Any, model: VehicleModel, condition: CurveCondition, *,
     reported as the truck's (e.g. ``truck`` → truck1, truck2). The condition's fields
     away from their defaults must be among ``solver.families.ASSEMBLED_CURVING_FIELDS``
     (``solver.curving.analyze`` has checked them). Raises CurvingConvergenceError without
-    an equilibrium; ``sweep`` keeps the contact models for the next point of a study."""
+    an equilibrium; ``sweep`` keeps the contact models and the equilibrium for the next
+    point of a study (its Newton solve starts there)."""
     track = curve(**condition.model_dump(include={"degree_of_curve", "radius",
                                                   "superelevation", "cant_deficiency",
                                                   "speed"}))
@@ -52,7 +56,10 @@ def analyze(spec: Any, model: VehicleModel, condition: CurveCondition, *,
     contact = _contact(sweep, spec.axle_load, shift)
     extra = ({"carbody.lateral": 2 * condition.carbody_lateral_force}
              if condition.carbody_lateral_force else None)
-    state = AssembledCurving(model, contact, track, extra_forces=extra).solve()
+    state = AssembledCurving(model, contact, track, extra_forces=extra).solve(
+        start=sweep.starts.get(WHOLE_VEHICLE))
+    if state.unknowns is not None:
+        sweep.starts[WHOLE_VEHICLE] = state.unknowns
     per_truck = len(model.contacts) // 2
     trucks = [_truck_result(state, track, position, truck_frame, t, per_truck)
               for t, position in ((1, "front"), (2, "rear"))]
