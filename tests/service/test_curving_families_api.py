@@ -48,3 +48,12 @@ def test_the_wagon_is_refused_naming_its_family(live_server):
         "preset": "indian-freight-empty", "options": {"radius": 300}})
     assert response.status_code == 422
     assert "Kanoje freight wagon" in response.text
+
+
+def test_a_locomotive_study_with_a_field_it_does_not_take_is_a_422(live_server):
+    response = live_server.client.post("/studies", json={
+        "kind": "curving", "base": {"preset": "locomotive-6axle"},
+        "options": {"curving": {"radius": 300, "buff_force": "100 kN"}},
+        "axes": [{"field": "curve.radius", "values": ["300 m", "600 m"]}]})
+    assert response.status_code == 422, response.text
+    assert [e["field"] for e in response.json()["errors"]] == ["options.curving.buff_force"]

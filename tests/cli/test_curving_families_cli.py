@@ -1,0 +1,29 @@
+"""``raildyn curving`` for the assembled families (issue 26): the table, --json, and the
+fields they do not take refused naming the field."""
+
+from __future__ import annotations
+
+import json
+
+from typer.testing import CliRunner
+
+from app.cli import cli
+
+
+def test_six_axle_locomotive_table_and_json():
+    table = CliRunner().invoke(cli, ["curving", "locomotive-6axle", "--radius", "300 m"])
+    assert table.exit_code == 0, table.output
+    assert "R = 300.0 m" in table.output and "front" in table.output
+    run = CliRunner().invoke(cli, ["curving", "locomotive-6axle", "--radius", "300 m",
+                                   "--json"])
+    assert run.exit_code == 0, run.output
+    result = json.loads(run.output)
+    assert result["family"] == "locomotive"
+    assert [len(t["wheelsets"]) for t in result["trucks"]] == [3, 3]
+
+
+def test_a_field_the_locomotive_does_not_take_is_refused():
+    run = CliRunner().invoke(cli, ["curving", "locomotive-4axle", "--radius", "300 m",
+                                   "--coupled"])
+    assert run.exit_code == 2
+    assert "coupled" in run.output and "locomotive" in run.output
