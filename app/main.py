@@ -1,4 +1,5 @@
-"""The FastAPI application: routers, problem+json errors, body limit, bearer token."""
+"""The FastAPI application: routers, problem+json errors, body size and rate limits, bearer
+token."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from app.api.compute import ComputePool
 from app.api.deps import reject_unknown_query, require_token
 from app.api.limits import BodyLimit
 from app.api.server_files import RefuseServerFiles
+from app.api.slow_body import SlowBodyTimeout
 from app.contact.endpoints import router as contact_router
 from app.db.engine import Database
 from app.presets.endpoints import router as presets_router
@@ -49,6 +51,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     problems.install(app)
     app.add_middleware(RefuseServerFiles)
     app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
+    app.add_middleware(SlowBodyTimeout, min_rate=settings.min_body_rate)
     app.add_middleware(AccessLog, metrics=app.state.metrics)
     # FastAPI's documented way to customise the schema is to replace the method on the
     # instance; mypy rejects assigning to a method, and there is no typed hook for it

@@ -10,6 +10,9 @@ from pydantic_settings import BaseSettings, SettingsConfigDict
 
 MIN_TOKEN_LENGTH = 16
 """Shortest accepted API token (e.g. ``python -c 'import secrets; print(secrets.token_hex())'``)."""
+BODY_GRACE_SECONDS = 5.0
+"""How far a request body may lag behind ``min_body_rate`` (and the longest wait for its first
+chunk), s (app.api.slow_body)."""
 
 
 class Settings(BaseSettings):
@@ -28,6 +31,12 @@ class Settings(BaseSettings):
     )
     max_body_bytes: int = Field(
         default=1_000_000, gt=0, description="Largest accepted request body, bytes (413 above)"
+    )
+    min_body_rate: float = Field(
+        default=1_000.0, gt=0,
+        description=f"Slowest accepted request body, bytes/s: after a {BODY_GRACE_SECONDS:g} s "
+                    "head start a body that falls behind this rate is answered 408 and its "
+                    "connection closed",
     )
     max_study_points: int = Field(
         default=20_000, gt=0, description="Largest accepted study, points (422 above)"

@@ -15,7 +15,8 @@
   ``GetStudyCsvUnits``, ``LinearOptionsModelType0`` …);
 - security optional (``[{}, {bearer: []}]``): the server asks for the token only when
   ``RAILDYN_API_TOKEN`` is set;
-- error responses under ``application/problem+json``;
+- error responses under ``application/problem+json``; 408 (a body slower than
+  ``RAILDYN_MIN_BODY_RATE``) declared on every operation that takes a body;
 - a property that is a bare ``$ref`` carries its model's description;
 - bounds in the standard keywords (``exclusiveMinimum``, ``minimum``, ``exclusiveMaximum``,
   ``maximum``) at the property level: pydantic writes a constraint it cannot place on a
@@ -105,6 +106,7 @@ def openapi(app: FastAPI) -> dict[str, Any]:
         for path in schema["paths"].values():
             for operation in path.values():
                 _problem_media_type(operation)
+                _declare_slow_body(operation)
         _name_split_schemas(schema)
         _name_shared_types(schema)
         _optional_security(schema)
@@ -195,6 +197,17 @@ def _problem_media_type(operation: dict[str, Any]) -> None:
         content = response.get("content", {})
         if status[0] in "45" and content:
             response["content"] = {problems.MEDIA_TYPE: next(iter(content.values()))}
+
+
+def _declare_slow_body(operation: dict[str, Any]) -> None:
+    """408 on every operation that takes a body (app.api.slow_body answers it to any
+    request, but only a body can arrive too slowly), in status order."""
+    if "requestBody" in operation:
+        operation["responses"] = dict(sorted({**operation["responses"], "408": {
+            "description": problems.DESCRIPTIONS[408],
+            "content": {problems.MEDIA_TYPE: {
+                "schema": {"$ref": "#/components/schemas/Problem"}}},
+        }}.items()))
 
 
 def _describe_nested_models(schemas: dict[str, Any]) -> None:

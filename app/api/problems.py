@@ -18,6 +18,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from app.db.engine import UNAVAILABLE
 from app.errors import InvalidInput, ServiceError
+from app.settings import BODY_GRACE_SECONDS
 from app.vehicles import FAMILY_TAGS
 
 MEDIA_TYPE = "application/problem+json"
@@ -204,6 +205,8 @@ RETRY_AFTER_HEADER = {"Retry-After": {
 DESCRIPTIONS = {
     400: "The body is not JSON (detail names the line and column)",
     401: "Missing or wrong bearer token (only when the server sets RAILDYN_API_TOKEN)",
+    408: "The body arrived slower than RAILDYN_MIN_BODY_RATE bytes/s (after a "
+         f"{BODY_GRACE_SECONDS:g} s head start); the connection is closed",
     413: "Body over RAILDYN_MAX_BODY_BYTES",
     422: "A field breaks a rule (errors[] names each)",
     500: "Unexpected error; detail carries an error id that is in the server log",

@@ -35,7 +35,7 @@ def test_every_operation_declares_its_server_errors(path, method, operation):
     if path.startswith(DATABASE_PATHS) or path.startswith("/contact"):
         assert "Retry-After" in responses["503"]["headers"]
     if "requestBody" in operation:
-        assert {"400", "413", "422"} <= set(responses)
+        assert {"400", "408", "413", "422"} <= set(responses)
 
 
 def test_metrics_is_declared_as_text_only():
