@@ -55,14 +55,9 @@ def api_url(tmp_path_factory):
     server.stop()
 
 
-SUBMISSIONS = "^/(analyses/(stability|curving)|studies)$"
-"""The operations that enqueue work (an analysis, a study's chunks)."""
 EXAMPLES = int(os.environ.get("RAILDYN_SCHEMATHESIS_EXAMPLES", "150"))
-SUBMISSION_EXAMPLES = int(os.environ.get("RAILDYN_SCHEMATHESIS_SUBMISSION_EXAMPLES", "15"))
-"""Examples per operation: 150 for every operation but the submissions, which take 15 in
-the default run (a queued job per example, and their bodies are the slowest to generate:
-the 22 operations at 150 took over 10 minutes on the shared 2-core machine);
-RAILDYN_SCHEMATHESIS_SUBMISSION_EXAMPLES=150 runs them at the full count."""
+"""Examples per operation, the three submissions included: each of theirs is a validation
+and a database write (a queued job that no worker runs), on a SQLite file of this run's own."""
 RANDOM = os.environ.get("RAILDYN_SCHEMATHESIS_RANDOM") is not None
 
 
@@ -94,17 +89,8 @@ def _conforms(case, api_url):
 
 @pytest.mark.slow
 @pytest.mark.timeout(600)
-@schema.exclude(method="POST", path_regex=SUBMISSIONS).parametrize()
+@schema.parametrize()
 @settings(max_examples=EXAMPLES, deadline=None, derandomize=not RANDOM,
           suppress_health_check=list(HealthCheck))
 def test_api_conforms_to_the_checked_in_schema(case, api_url):
-    _conforms(case, api_url)
-
-
-@pytest.mark.slow
-@pytest.mark.timeout(600)
-@schema.include(method="POST", path_regex=SUBMISSIONS).parametrize()
-@settings(max_examples=SUBMISSION_EXAMPLES, deadline=None, derandomize=not RANDOM,
-          suppress_health_check=list(HealthCheck))
-def test_submissions_conform_to_the_checked_in_schema(case, api_url):
     _conforms(case, api_url)
