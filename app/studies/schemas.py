@@ -124,8 +124,16 @@ class ResolvedAxis(BaseModel):
     values: list[float] = Field(description="Values in the SI unit")
 
 
+def _only_row_keys_required(schema: dict[str, Any]) -> None:
+    """A row carries :data:`ROW_KEYS` and only its study kind's outputs
+    (``_only_given_outputs``), so its schema, as a response too, requires only those."""
+    schema["required"] = sorted(ROW_KEYS)
+
+
 class ResultRow(BaseModel):
-    """One study point and its headline outputs."""
+    """One study point and its headline outputs (those of its study's kind)."""
+
+    model_config = ConfigDict(json_schema_extra=_only_row_keys_required)
 
     index: int = Field(description="Point number (row-major over the axes for a grid)")
     point: dict[str, float] = Field(description="Field -> value at this point (SI)")
