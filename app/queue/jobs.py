@@ -24,7 +24,7 @@ workers listening for it (:mod:`app.queue.wakeup`).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass
 from typing import Any, cast
 
@@ -38,6 +38,7 @@ from sqlalchemy import (
     literal,
     select,
     text,
+    tuple_,
     update,
 )
 from sqlalchemy.orm import Session
@@ -69,6 +70,7 @@ class Claim:
     worker: str
     attempt: int
     timeout: float
+    priority: int = PRIORITY_INTERACTIVE
 
 
 @dataclass(frozen=True)
@@ -158,15 +160,29 @@ def claim(
     A worker just back from a database outage claims with ``reclaim=False``: every lease
     expired during the outage, and their holders, alive, renew them on their next beat.
     """
+    claimed = claim_batch(db, worker, 1, lease_seconds=lease_seconds, max_deaths=max_deaths,
+                          now=now, reclaim=reclaim)
+    return claimed[0] if claimed else None
+
+
+def claim_batch(
+    db: Database, worker: str, count: int, *, lease_seconds: float, max_deaths: int,
+    now: float | None = None, reclaim: bool = True, kinds: Collection[str] | None = None,
+) -> list[Claim]:
+    """Lease up to ``count`` runnable jobs (of ``kinds``, if given) to ``worker`` in one
+    transaction, in claim order, as :func:`claim` leases one (an executor bridge fills its
+    cluster's free slots with one claim)."""
     clock = _clock(db, now)
     with db.read_session() as session:  # an idle poll need not take the write lock
-        if session.scalars(_runnable(clock, reclaim).with_only_columns(Job.id)).first() is None:
-            return None
+        probe = _runnable(clock, reclaim, kinds).with_only_columns(Job.id)
+        if count < 1 or session.scalars(probe).first() is None:
+            return []
+    claimed: list[Claim] = []
     with db.write_session() as session:
-        while True:
-            found = _next_runnable(session, db.sqlite, clock, reclaim)
+        while len(claimed) < count:
+            found = _next_runnable(session, db.sqlite, clock, reclaim, kinds)
             if found is None:
-                return None
+                break
             job, now = found
             if job.state == RUNNING:
                 job.deaths += 1
@@ -182,27 +198,30 @@ def claim(
                     continue
             job.state, job.worker, job.attempt = RUNNING, worker, job.attempt + 1
             job.lease_expires_at, job.started_at = now + lease_seconds, now
-            return Claim(job.id, job.kind, dict(job.payload), job.analysis_id, job.study_id,
-                         worker, job.attempt, job.timeout)
+            session.flush()  # the next query of this transaction sees the job as leased
+            claimed.append(Claim(job.id, job.kind, dict(job.payload), job.analysis_id,
+                                 job.study_id, worker, job.attempt, job.timeout, job.priority))
+    return claimed
 
 
-def _runnable(now: Clock, reclaim: bool = True) -> Select[Job]:
-    """Queued jobs and (with ``reclaim``) running ones whose lease expired, in claim order."""
+def _runnable(now: Clock, reclaim: bool = True,
+              kinds: Collection[str] | None = None) -> Select[Job]:
+    """Queued jobs and (with ``reclaim``) running ones whose lease expired, of ``kinds`` if
+    given, in claim order."""
     expired = (Job.state == RUNNING) & (Job.lease_expires_at < now)
-    return (
-        select(Job)
-        .where((Job.state == QUEUED) | expired if reclaim else Job.state == QUEUED)
-        .order_by(Job.priority, Job.id)
-        .limit(1)
-    )
+    query = select(Job).where((Job.state == QUEUED) | expired if reclaim
+                              else Job.state == QUEUED)
+    if kinds is not None:
+        query = query.where(Job.kind.in_(kinds))
+    return query.order_by(Job.priority, Job.id).limit(1)
 
 
-def _next_runnable(session: Session, sqlite: bool, clock: Clock,
-                   reclaim: bool) -> tuple[Job, float] | None:
+def _next_runnable(session: Session, sqlite: bool, clock: Clock, reclaim: bool,
+                   kinds: Collection[str] | None = None) -> tuple[Job, float] | None:
     """The next runnable job (row locked on PostgreSQL) and the clock's value in this
     transaction, read in the same statement."""
     at = clock if isinstance(clock, ColumnElement) else literal(clock, Float)
-    query = _runnable(clock, reclaim).add_columns(at)
+    query = _runnable(clock, reclaim, kinds).add_columns(at)
     if not sqlite:
         query = query.with_for_update(skip_locked=True, of=Job)
     row = session.execute(query).first()
@@ -238,6 +257,25 @@ def heartbeat(db: Database, claim: Claim, *, lease_seconds: float,
             .returning(Job.cancel_requested)
         ).first()
     return Lease(held=row is not None, cancel_requested=bool(row and row[0]))
+
+
+def heartbeat_batch(db: Database, worker: str, claims: Collection[Claim], *,
+                    lease_seconds: float, now: float | None = None) -> dict[int, Lease]:
+    """Renew every lease of ``claims`` (all held by ``worker``) in one fenced UPDATE; the
+    lease of each job id (``held`` False for a lease lost: expired and reclaimed)."""
+    if not claims:
+        return {}
+    with db.write_session() as session:
+        rows = session.execute(
+            update(Job)
+            .where(Job.worker == worker, Job.state == RUNNING,
+                   tuple_(Job.id, Job.attempt).in_([(c.job_id, c.attempt) for c in claims]))
+            .values(lease_expires_at=_clock(db, now) + lease_seconds)
+            .returning(Job.id, Job.cancel_requested)
+        ).all()
+    renewed = {job_id: bool(cancel) for job_id, cancel in rows}
+    return {c.job_id: Lease(held=c.job_id in renewed,
+                            cancel_requested=renewed.get(c.job_id, False)) for c in claims}
 
 
 def complete(db: Database, claim: Claim, result: Any, *, record: Record | None = None,

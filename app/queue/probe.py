@@ -1,6 +1,7 @@
 """``noop``, the queue's own probe job: it holds its claim for ``payload["seconds"]`` and
-returns. It is never created by the HTTP API; the queue tests and the queue-overhead
-benchmark enqueue it directly to measure and exercise the queue without the solver."""
+returns (in a local worker, or on a Dask worker through the executor bridge). It is never
+created by the HTTP API; the queue tests and the queue-overhead benchmark enqueue it directly
+to measure and exercise the queue without the solver."""
 
 from __future__ import annotations
 
@@ -9,15 +10,22 @@ from typing import Any
 
 from app.db.engine import Database
 from app.queue.jobs import Claim
-from app.queue.worker import Task
+from app.queue.worker import Split, Task
 
 
-def run_noop(claim: Claim, db: Database) -> dict[str, Any]:
-    """Sleep ``payload["seconds"]`` (default 0) while holding the lease."""
-    seconds = float(claim.payload.get("seconds", 0.0))
+def load_noop(claim: Claim, db: Database) -> float:
+    """The probe's only input: how long to hold the claim, s."""
+    return float(claim.payload.get("seconds", 0.0))
+
+
+def compute_noop(seconds: float) -> None:
+    """Sleep ``seconds`` (the probe's whole computation)."""
     if seconds > 0:
         time.sleep(seconds)
+
+
+def finish_noop(claim: Claim, _: None) -> dict[str, Any]:
     return {"job": claim.job_id, "attempt": claim.attempt, "worker": claim.worker}
 
 
-TASKS = {"noop": Task(run_noop)}
+TASKS = {"noop": Task.of(Split(load_noop, compute_noop, finish_noop))}

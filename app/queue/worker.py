@@ -64,12 +64,36 @@ Runner = Callable[[jobs.Claim, Database], Any]
 
 
 @dataclass(frozen=True)
+class Split:
+    """A job kind's run in three steps, so that its computation can run where the database
+    cannot be reached (an executor bridge, :mod:`app.queue.dask_bridge`): ``load(claim, db)``
+    reads the inputs, ``compute(inputs)`` is the pure computation (picklable, module-level,
+    no database access) and ``finish(claim, output)`` turns its output into the job's result
+    or :class:`jobs.Completion`. A local worker runs the three in a row."""
+
+    load: Callable[[jobs.Claim, Database], Any]
+    compute: Callable[[Any], Any]
+    finish: Callable[[jobs.Claim, Any], Any]
+
+    def run(self, claim: jobs.Claim, db: Database) -> Any:
+        return self.finish(claim, self.compute(self.load(claim, db)))
+
+
+@dataclass(frozen=True)
 class Task:
     """How workers run one job kind: ``run``, and ``on_failed(claim, error)`` returning the
-    rows to write when the job fails for good (in the same transaction), if any."""
+    rows to write when the job fails for good (in the same transaction), if any; ``split``
+    when the run can be split for a remote executor (``run`` is then ``split.run``)."""
 
     run: Runner
     on_failed: Callable[[jobs.Claim, dict[str, Any]], jobs.Record | None] | None = None
+    split: Split | None = None
+
+    @classmethod
+    def of(cls, split: Split, on_failed: Callable[[jobs.Claim, dict[str, Any]],
+                                                  jobs.Record | None] | None = None) -> Task:
+        """The task that runs ``split`` locally, and remotely through an executor bridge."""
+        return cls(split.run, on_failed, split)
 
     def failure_record(self, claim: jobs.Claim, error: dict[str, Any]) -> jobs.Record | None:
         return None if self.on_failed is None else self.on_failed(claim, error)

@@ -4,6 +4,7 @@ that completes the chunk (or, when the chunk fails for good, one error row per p
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 from sqlalchemy import delete, insert
@@ -12,7 +13,7 @@ from sqlalchemy.orm import Session
 from app.db.engine import Database
 from app.db.tables import Study, StudyPoint
 from app.queue.jobs import Claim, Completion, Record
-from app.queue.worker import PermanentJobError, Task
+from app.queue.worker import PermanentJobError, Split, Task
 from app.studies import axes as study_axes
 from app.studies.schemas import ResolvedAxis
 from solver.spec import spec_class
@@ -53,17 +54,37 @@ def _row(study_id: str, index: int, point: dict[str, float], error: str | None,
             "outputs": {k: v for k, v in outputs.items() if v is not None}}
 
 
-def run_chunk(claim: Claim, db: Database) -> Completion:
-    """Points start..stop-1, evaluated as ``raildyn study`` evaluates them locally: stability
-    points in one batched search, curving points one solve each, targets by inverse design.
-    The job's own result is the chunk's counts."""
+@dataclass(frozen=True)
+class ChunkInputs:
+    """What a chunk's computation needs, read from the database by :func:`load_chunk`."""
+
+    kind: str
+    base_spec: dict[str, Any]
+    options: dict[str, Any]
+    points: list[dict[str, float]]
+
+
+def load_chunk(claim: Claim, db: Database) -> ChunkInputs:
+    """The study's kind, base spec, options and the points start..stop-1 of the chunk."""
     study = _load(claim, db)
-    points = _points(study, claim)
-    options = StudyOptions.model_validate(study.options)
-    base = spec_class(study.base_spec).model_validate(study.base_spec)
-    evaluated = evaluate(study.kind, base, points, options)
+    return ChunkInputs(study.kind, study.base_spec, study.options, _points(study, claim))
+
+
+def compute_chunk(inputs: ChunkInputs) -> list[dict[str, Any]]:
+    """The points evaluated as ``raildyn study`` evaluates them locally: stability points in
+    one batched search, curving points one solve each, targets by inverse design (pure: no
+    database, so it runs on a Dask worker as well as in a local worker)."""
+    options = StudyOptions.model_validate(inputs.options)
+    base = spec_class(inputs.base_spec).model_validate(inputs.base_spec)
+    return evaluate(inputs.kind, base, inputs.points, options)
+
+
+def finish_chunk(claim: Claim, evaluated: list[dict[str, Any]]) -> Completion:
+    """One row per point, written with the chunk's completion; the job's own result is the
+    chunk's counts."""
+    assert claim.study_id is not None  # a chunk job always belongs to a study
     start = claim.payload["start"]
-    rows = [_row(study.id, start + k, r.pop("point"), r.pop("error"), r)
+    rows = [_row(claim.study_id, start + k, r.pop("point"), r.pop("error"), r)
             for k, r in enumerate(evaluated)]
     failed = sum(r["error"] is not None for r in rows)
     return Completion({"points": len(rows), "failed": failed}, _record(claim, rows))
@@ -84,4 +105,5 @@ def failed_chunk(claim: Claim, error: dict[str, Any]) -> Record:
     return write
 
 
-TASKS = {"study_chunk": Task(run_chunk, on_failed=failed_chunk)}
+TASKS = {"study_chunk": Task.of(Split(load_chunk, compute_chunk, finish_chunk),
+                                on_failed=failed_chunk)}

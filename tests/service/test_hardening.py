@@ -30,7 +30,8 @@ from app.queue.worker import Task, WorkerProcess
 from app.settings import Settings
 from app.studies import service as studies
 from app.studies.schemas import StudyRequest
-from app.studies.tasks import failed_chunk, run_chunk
+from app.studies.tasks import TASKS as STUDY_TASKS
+from app.studies.tasks import failed_chunk
 from tests.service.test_api import _problem
 
 pytestmark = pytest.mark.timeout(180)
@@ -281,7 +282,7 @@ def test_resume_requeues_failed_chunks_and_keeps_finished_rows(sqlite_url):
         {"field": "primary.lateral_stiffness", "values": [1e6, 2e6, 3e6, 4e6]}]})
     study = studies.submit(db, settings, request)
     first = jobs.claim(db, "w:1:a", lease_seconds=30, max_deaths=3)
-    done = run_chunk(first, db)
+    done = STUDY_TASKS["study_chunk"].run(first, db)
     jobs.complete(db, first, done.result, record=done.record)
     finished = studies.get(db, study.id).results
     second = jobs.claim(db, "w:1:a", lease_seconds=30, max_deaths=3)
