@@ -3,17 +3,25 @@
 from __future__ import annotations
 
 import logging
-from typing import TYPE_CHECKING
+from enum import StrEnum
+from typing import TYPE_CHECKING, Any
 
 import typer
 
 from app.cpus import available_cpus
 
 if TYPE_CHECKING:
-    from app.queue.worker import Task
+    from app.queue.worker import Lifetime, Task
     from app.settings import Settings
 
 LOG_FORMAT = "%(asctime)s %(name)s %(message)s"
+
+
+class Executor(StrEnum):
+    """Where workers compute: processes on this machine, or a Dask cluster."""
+
+    local = "local"
+    dask = "dask"
 
 
 def settings_for(database_url: str | None) -> Settings:
@@ -64,6 +72,15 @@ def worker(
         help="Claim nothing new this long after start: finish the running jobs and exit 0 "
         "(an allocation's walltime minus the longest job)."
     ),
+    executor: Executor = typer.Option(
+        Executor.local, "--executor",
+        help="local: worker processes on this machine; dask: one bridge process that hands "
+        "study chunks to the Dask cluster at --scheduler (extra raildyn[hpc])."
+    ),
+    scheduler: str | None = typer.Option(
+        None, "--scheduler", metavar="ADDRESS",
+        help="Dask scheduler address (tcp://host:8786), with --executor dask."
+    ),
 ) -> None:
     """Run worker processes against the queue database until interrupted (or, with
     --exit-when-idle / --stop-claiming-after, until their work is done).
@@ -72,10 +89,33 @@ def worker(
     goes and one when it is back): a worker machine may well start before the database."""
     import time
 
-    from app.queue.supervisor import supervise
     from app.queue.worker import Lifetime
 
     logging.basicConfig(level=logging.INFO, format=LOG_FORMAT)
     claim_until = None if stop_claiming_after is None else time.time() + stop_claiming_after
-    supervise(settings_for(database_url), concurrency, worker_tasks(),
-              lifetime=Lifetime(exit_when_idle=exit_when_idle, claim_until=claim_until))
+    settings = settings_for(database_url)
+    lifetime = Lifetime(exit_when_idle=exit_when_idle, claim_until=claim_until)
+    if executor is Executor.dask:
+        if scheduler is None:
+            raise typer.BadParameter("--executor dask needs --scheduler ADDRESS",
+                                     param_hint="--scheduler")
+        run_dask_bridge(settings, scheduler, lifetime)
+        return
+    from app.queue.supervisor import supervise
+
+    supervise(settings, concurrency, worker_tasks(), lifetime=lifetime)
+
+
+def run_dask_bridge(settings: Settings, scheduler: Any, lifetime: Lifetime) -> None:
+    """The Dask executor bridge on the cluster at ``scheduler`` (an address or a cluster
+    object such as a ``SLURMCluster``) until its lifetime ends or SIGTERM."""
+    try:
+        from distributed import Client
+
+        from app.queue.dask_bridge import run_bridge
+    except ImportError as exc:
+        typer.echo(f"raildyn: the Dask executor needs the hpc extra "
+                   f"(pip install 'raildyn[hpc]'): {exc}", err=True)
+        raise typer.Exit(2) from None
+    with Client(scheduler) as client:
+        run_bridge(settings, worker_tasks(), client, lifetime)

@@ -198,6 +198,52 @@ def worker_id() -> str:
     return f"{socket.gethostname()}:{os.getpid()}:{secrets.token_hex(3)}"
 
 
+def with_database(call: Callable[[], T], database: DatabaseState,
+                  stop: threading.Event) -> T | None:
+    """``call()``, retried with exponential backoff while the database is unreachable;
+    None if ``stop`` is set before the database answers. A statement the database refuses
+    is not retried. (A transition whose commit reached the database but whose answer was
+    lost is retried too; the fenced UPDATE then matches no row, so the outcome is still
+    written once.)"""
+    delay = BACKOFF_FIRST_SECONDS
+    while True:
+        try:
+            result = call()
+        except UNAVAILABLE as exc:
+            database.failed(exc)
+            if stop.wait(delay):
+                return None
+            delay = min(2 * delay, BACKOFF_CAP_SECONDS)
+        else:
+            database.answered()
+            return result
+
+
+def register_worker(db: Database, worker: str) -> None:
+    """The worker's liveness row (/ready counts the live ones)."""
+    now = time.time()
+    with db.write_session() as session:
+        session.merge(Worker(id=worker, hostname=socket.gethostname(), pid=os.getpid(),
+                             started_at=now, heartbeat_at=now))
+
+
+def renew_liveness(db: Database, worker: str) -> None:
+    with db.write_session() as session:
+        session.execute(update(Worker).where(Worker.id == worker)
+                        .values(heartbeat_at=time.time()))
+
+
+def deregister_worker(db: Database, worker: str) -> None:
+    """Record the worker's stop; if the database is away, the row ages out of /ready."""
+    try:
+        with db.write_session() as session:
+            session.execute(
+                update(Worker).where(Worker.id == worker).values(stopped_at=time.time())
+            )
+    except SQLAlchemyError as exc:
+        log.warning("worker %s: could not record its stop: %s", worker, type(exc).__name__)
+
+
 class WorkerProcess:
     """The claim-run-record loop of one OS process."""
 
@@ -255,23 +301,7 @@ class WorkerProcess:
         return done
 
     def _with_database(self, call: Callable[[], T]) -> T | None:
-        """``call()``, retried with exponential backoff while the database is unreachable;
-        None if the worker is told to stop before the database answers. A statement the
-        database refuses is not retried. (A transition whose commit reached the database but
-        whose answer was lost is retried too; the fenced UPDATE then matches no row, so the
-        outcome is still written once.)"""
-        delay = BACKOFF_FIRST_SECONDS
-        while True:
-            try:
-                result = call()
-            except UNAVAILABLE as exc:
-                self.database.failed(exc)
-                if self._stop.wait(delay):
-                    return None
-                delay = min(2 * delay, BACKOFF_CAP_SECONDS)
-            else:
-                self.database.answered()
-                return result
+        return with_database(call, self.database, self._stop)
 
     def _run_next(self) -> bool:
         """Claim and run one job. For ``OUTAGE_GRACE_BEATS`` heartbeats after an outage the
@@ -398,9 +428,7 @@ class WorkerProcess:
         idle_period = IDLE_LIVENESS_FRACTION * self.settings.lease_seconds
         if claim is None and time.monotonic() - self._liveness_at < idle_period:
             return
-        with self.db.write_session() as session:
-            session.execute(update(Worker).where(Worker.id == self.id)
-                            .values(heartbeat_at=time.time()))
+        renew_liveness(self.db, self.id)
         self._liveness_at = time.monotonic()
         if claim is None:
             return
@@ -410,18 +438,8 @@ class WorkerProcess:
             self._signal_main(reason)
 
     def _register(self) -> None:
-        now = time.time()
-        with self.db.write_session() as session:
-            session.merge(Worker(id=self.id, hostname=socket.gethostname(), pid=os.getpid(),
-                                 started_at=now, heartbeat_at=now))
+        register_worker(self.db, self.id)
         self._liveness_at = time.monotonic()
 
     def _deregister(self) -> None:
-        try:
-            with self.db.write_session() as session:
-                session.execute(
-                    update(Worker).where(Worker.id == self.id).values(stopped_at=time.time())
-                )
-        except SQLAlchemyError as exc:  # the row ages out of /ready's count by itself
-            log.warning("worker %s: could not record its stop: %s", self.id,
-                        type(exc).__name__)
+        deregister_worker(self.db, self.id)

@@ -1,0 +1,216 @@
+"""The Dask executor bridge: batched claims and heartbeats on the queue, and real processes
+(a Dask LocalCluster of worker processes, ``raildyn worker --executor dask``) that finish a
+2,000-point study with every point written once, also when a Dask worker and the bridge are
+killed -9 mid-study."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from sqlalchemy import func, select
+
+from app.db.engine import Database
+from app.db.tables import Job, StudyPoint
+from app.queue import jobs
+from app.settings import Settings
+from app.studies import service
+from app.studies.schemas import StudyRequest
+from tests.service.harness import Process, completions, free_port, wait_until
+
+distributed = pytest.importorskip("distributed")
+
+POINTS = 2000
+STUDY = {"kind": "stability", "base": {"preset": "mit-conventional-new"}, "axes": [
+    {"field": "wheel_rail.conicity",
+     "values": [0.05 + 0.3 * i / (POINTS - 1) for i in range(POINTS)]}]}
+"""The cheapest study kind: 6-DOF linear stability, about 1-4 ms a point here."""
+
+
+def _enqueue(db: Database, kind: str, count: int, priority: int = jobs.PRIORITY_STUDY) -> list[int]:
+    with db.write_session() as session:
+        queued = [jobs.enqueue(session, kind, priority=priority, max_attempts=3, timeout=60.0)
+                  for _ in range(count)]
+        session.flush()
+        return [job.id for job in queued]
+
+
+def test_claim_batch_leases_up_to_n_jobs_of_the_given_kinds_in_claim_order(database_url):
+    db = Database(database_url)
+    noops = _enqueue(db, "noop", 3)
+    _enqueue(db, "stability", 2, priority=jobs.PRIORITY_INTERACTIVE)
+    first = jobs.claim_batch(db, "b", 2, lease_seconds=30, max_deaths=3, kinds={"noop"})
+    rest = jobs.claim_batch(db, "b", 5, lease_seconds=30, max_deaths=3, kinds={"noop"})
+    assert [c.job_id for c in first] == noops[:2] and [c.job_id for c in rest] == noops[2:]
+    assert {c.priority for c in first + rest} == {jobs.PRIORITY_STUDY}
+    assert jobs.claim_batch(db, "b", 5, lease_seconds=30, max_deaths=3, kinds={"noop"}) == []
+    db.dispose()
+
+
+def test_heartbeat_batch_renews_held_leases_and_reports_lost_and_cancelled(database_url):
+    db = Database(database_url)
+    _enqueue(db, "noop", 3)
+    claims = jobs.claim_batch(db, "b", 3, lease_seconds=1, max_deaths=3, now=100.0)
+    with db.write_session() as session:
+        jobs.request_cancel(session, [session.get(Job, claims[1].job_id)])
+    stolen = jobs.claim(db, "other", lease_seconds=30, max_deaths=3, now=102.0)
+    assert stolen is not None and stolen.job_id == claims[0].job_id  # its lease expired
+    leases = jobs.heartbeat_batch(db, "b", claims, lease_seconds=30, now=102.0)
+    assert leases == {claims[0].job_id: jobs.Lease(held=False, cancel_requested=False),
+                      claims[1].job_id: jobs.Lease(held=True, cancel_requested=True),
+                      claims[2].job_id: jobs.Lease(held=True, cancel_requested=False)}
+    assert jobs.claim_batch(db, "c", 3, lease_seconds=30, max_deaths=3, now=120.0) == []
+    db.dispose()
+
+
+def test_remote_returns_deterministic_failures_and_raises_machine_faults():
+    from app.queue.dask_bridge import Failed, remote
+
+    def solver_fails(_: object) -> None:
+        raise ValueError("no equilibrium")
+
+    def disk_full(_: object) -> None:
+        raise OSError("disk full")
+
+    assert remote(lambda x: x + 1, 1) == 2
+    assert remote(solver_fails, None) == Failed(
+        {"type": "solver_error", "message": "ValueError: no equilibrium"})
+    with pytest.raises(OSError):
+        remote(disk_full, None)
+
+
+class Cluster:
+    """A Dask LocalCluster of worker processes (one thread each) in its own process."""
+
+    def __init__(self, workers: int, log: Path):
+        self.address = f"tcp://127.0.0.1:{free_port()}"
+        script = (
+            "import sys, time\n"
+            "from distributed import LocalCluster\n"
+            f"c = LocalCluster(n_workers={workers}, threads_per_worker=1, processes=True,\n"
+            f"                 scheduler_port={self.address.rsplit(':', 1)[1]},\n"
+            "                 host='127.0.0.1', dashboard_address=None)\n"
+            "print('ready', flush=True)\n"
+            "while True: time.sleep(1)\n"
+        )
+        self.log, self.handle = log, log.open("ab")
+        self.popen = subprocess.Popen([sys.executable, "-c", script], stdout=self.handle,
+                                      stderr=self.handle, cwd=Path(__file__).resolve().parents[2])
+        wait_until(self._ready, 120, f"the Dask cluster (log {log})", interval=0.5)
+        self.client = distributed.Client(self.address)
+        wait_until(lambda: len(self.client.nthreads()) == workers, 120, "the Dask workers")
+
+    def _ready(self) -> bool:
+        if self.popen.poll() is not None:
+            raise AssertionError(f"the Dask cluster exited:\n{self.log.read_text()}")
+        return "ready" in self.log.read_text()
+
+    def busy_worker_pid(self) -> int | None:
+        """The pid of a Dask worker process that is running a task, if any."""
+        processing = self.client.processing()
+        workers = self.client.scheduler_info(n_workers=-1)["workers"]
+        busy = [address for address, keys in processing.items() if keys]
+        return workers[busy[0]]["pid"] if busy else None
+
+    def stop(self) -> None:
+        self.client.close()
+        self.popen.terminate()
+        try:
+            self.popen.wait(30)
+        except subprocess.TimeoutExpired:
+            self.popen.kill()
+            self.popen.wait()
+        self.handle.close()
+
+
+@pytest.fixture
+def sqlite_url(tmp_path: Path) -> Iterator[str]:
+    from app.db.migrations import upgrade
+
+    url = f"sqlite:///{tmp_path / 'raildyn.db'}"
+    upgrade(url)
+    yield url
+
+
+def _study(url: str, chunk_points: int) -> tuple[Database, str]:
+    db = Database(url)
+    settings = Settings(database_url=url, study_chunk_points=chunk_points)
+    return db, service.submit(db, settings, StudyRequest.model_validate(STUDY)).id
+
+
+def _point_counts(db: Database, study_id: str) -> list[int]:
+    with db.read_session() as session:
+        return list(session.scalars(
+            select(func.count()).where(StudyPoint.study_id == study_id)
+            .group_by(StudyPoint.index).order_by(StudyPoint.index)))
+
+
+def _chunk_states(db: Database, study_id: str) -> set[str]:
+    with db.read_session() as session:
+        return set(session.scalars(select(Job.state).where(Job.study_id == study_id)))
+
+
+def _bridge(url: str, cluster: Cluster, log: Path, idle: float | None = None) -> Process:
+    args = ["worker", "--executor", "dask", "--scheduler", cluster.address, "--database-url", url]
+    return Process([*args, "--exit-when-idle", str(idle)] if idle else args, log)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(400)
+def test_bridge_finishes_a_2000_point_study_with_every_point_once(sqlite_url, tmp_path):
+    db, study_id = _study(sqlite_url, chunk_points=200)
+    cluster = Cluster(2, tmp_path / "cluster.log")
+    bridge = _bridge(sqlite_url, cluster, tmp_path / "bridge.log", idle=3)
+    try:
+        status = wait_until(lambda: (rc := bridge.popen.poll()) is not None and (rc,), 300,
+                            f"the bridge to drain the queue (log {bridge.log})")[0]
+    finally:
+        bridge.stop()
+        cluster.stop()
+    assert status == 0, bridge.text()
+    assert _point_counts(db, study_id) == [1] * POINTS
+    assert _chunk_states(db, study_id) == {jobs.SUCCEEDED}
+    assert sorted(completions(bridge).values()) == [1] * (POINTS // 200)
+    assert "Dask worker threads" in bridge.text()
+    db.dispose()
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(400)
+def test_kill_9_of_a_dask_worker_and_of_the_bridge_writes_every_point_once(sqlite_url,
+                                                                          tmp_path):
+    db, study_id = _study(sqlite_url, chunk_points=250)
+    cluster = Cluster(2, tmp_path / "cluster.log")
+    first = _bridge(sqlite_url, cluster, tmp_path / "bridge1.log")
+    second: Process | None = None
+    try:
+        victim = wait_until(cluster.busy_worker_pid, 120, "a Dask worker running a chunk",
+                            interval=0.05)
+        os.kill(victim, signal.SIGKILL)  # mid-chunk: the scheduler re-runs it elsewhere
+        wait_until(lambda: completions(first), 120, "a chunk recorded by the first bridge")
+        wait_until(cluster.busy_worker_pid, 60, "a chunk in flight", interval=0.05)
+        first.popen.kill()  # kill -9: its leases (2 s here) expire
+        first.popen.wait()
+        second = _bridge(sqlite_url, cluster, tmp_path / "bridge2.log", idle=3)
+        status = wait_until(lambda: (rc := second.popen.poll()) is not None and (rc,), 300,
+                            f"the second bridge to drain the queue (log {second.log})")[0]
+    finally:
+        first.stop()
+        if second is not None:
+            second.stop()
+        cluster.stop()
+    assert status == 0, second.text()
+    assert _point_counts(db, study_id) == [1] * POINTS
+    assert _chunk_states(db, study_id) == {jobs.SUCCEEDED}
+    recorded = completions(first, second)
+    assert sorted(recorded.values()) == [1] * (POINTS // 250)  # no chunk recorded twice
+    with db.read_session() as session:
+        deaths = sum(session.scalars(select(Job.deaths).where(Job.study_id == study_id)))
+    assert deaths >= 1  # the first bridge's chunks in flight were reclaimed
+    db.dispose()
