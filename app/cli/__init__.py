@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from app.cli import contact, curving, db, hunting, presets, serve, stability, study, worker
+from app.cli import cluster, contact, curving, db, hunting, presets, serve, stability, study, worker
 
 cli = typer.Typer(help="raildyn: rail-vehicle hunting stability and curving.", no_args_is_help=True)
 cli.add_typer(presets.cli, name="presets")
@@ -17,6 +17,7 @@ cli.command("study")(study.study)
 cli.add_typer(db.cli, name="db")
 cli.command("serve")(serve.serve)
 cli.command("worker")(worker.worker)
+cli.add_typer(cluster.cli, name="cluster")
 
 
 def main() -> None:
