@@ -23,6 +23,8 @@ Failure modes:
 - cancellation, a timeout or a lost lease: the job's outcome is recorded (fenced) at once;
   a Dask task cannot be interrupted, so the chunk runs on and its result is discarded when
   it returns, with a log line;
+- every Dask worker gone (the allocations ended) for a lease: the jobs in flight are released
+  to the queue;
 - SIGTERM: every running job is released to the queue and the bridge exits;
 - the database goes away: claims and records wait with backoff, heartbeats retry on the next
   beat, as in a local worker.
@@ -113,6 +115,8 @@ class DaskBridge:
         self.db = Database(settings.database_url)
         self.id = worker_id()
         self.running: dict[int, Running] = {}
+        self._no_workers_since: float | None = None
+        """Since when (monotonic) jobs are in flight on a cluster without workers."""
         self._stop = threading.Event()
         self.database = DatabaseState(self.id)
         self.wakeup = Wakeup(self.db, self._stop, settings.poll_seconds,
@@ -142,6 +146,7 @@ class DaskBridge:
                     self._beat()
                     next_beat = time.monotonic() + self.settings.heartbeat_seconds
                 self._expire_timeouts()
+                self._release_if_no_workers()
                 if claimed or self.running:
                     idle_since = time.monotonic()
                 elif self.lifetime.idle_over(idle := time.monotonic() - idle_since):
@@ -264,6 +269,20 @@ class DaskBridge:
                 self._discard(entry, CANCELLED, partial(jobs.cancelled, self.db, entry.claim))
             elif not lease.held:
                 entry.discard = LEASE_LOST
+
+    def _release_if_no_workers(self) -> None:
+        """Give the jobs in flight back to the queue once the cluster has had no worker for
+        a lease (every allocation ended): others may run them meanwhile."""
+        if self.capacity() > 0 or not self.running:
+            self._no_workers_since = None
+            return
+        if self._no_workers_since is None:
+            self._no_workers_since = time.monotonic()
+        elif time.monotonic() - self._no_workers_since > self.settings.lease_seconds:
+            log.warning("bridge %s: the Dask cluster has had no worker for %.0f s; releasing "
+                        "%d jobs", self.id, self.settings.lease_seconds, len(self.running))
+            self._release_all()
+            self._no_workers_since = None
 
     def _expire_timeouts(self) -> None:
         now = time.monotonic()

@@ -9,7 +9,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -113,10 +112,11 @@ class Cluster:
 
     def busy_worker_pid(self) -> int | None:
         """The pid of a Dask worker process that is running a task, if any."""
-        processing = self.client.processing()
-        workers = self.client.scheduler_info(n_workers=-1)["workers"]
-        busy = [address for address, keys in processing.items() if keys]
-        return workers[busy[0]]["pid"] if busy else None
+        busy = [address for address, keys in self.client.processing().items() if keys]
+        try:
+            return self.client.run(os.getpid, workers=busy[:1])[busy[0]] if busy else None
+        except (OSError, KeyError):  # a worker just killed: the scheduler has yet to notice
+            return None
 
     def stop(self) -> None:
         self.client.close()
