@@ -214,3 +214,41 @@ def test_kill_9_of_a_dask_worker_and_of_the_bridge_writes_every_point_once(sqlit
         deaths = sum(session.scalars(select(Job.deaths).where(Job.study_id == study_id)))
     assert deaths >= 1  # the first bridge's chunks in flight were reclaimed
     db.dispose()
+
+
+def test_a_cancelled_running_chunk_is_recorded_cancelled_and_its_result_discarded(
+        sqlite_url, caplog):
+    import threading
+
+    from app.cli.worker import worker_tasks
+    from app.queue.dask_bridge import DaskBridge
+    from app.queue.worker import Lifetime
+
+    db = Database(sqlite_url)
+    with db.write_session() as session:
+        job = jobs.enqueue(session, "noop", payload={"seconds": 2.0}, max_attempts=1,
+                           timeout=60.0)
+        session.flush()
+        job_id = job.id
+
+    def running() -> bool:
+        with db.read_session() as session:
+            return session.get(Job, job_id).state == jobs.RUNNING
+
+    def cancel_once_running() -> None:
+        wait_until(running, 60, "the job to run", interval=0.05)
+        with db.write_session() as session:
+            jobs.request_cancel(session, [session.get(Job, job_id)])
+
+    settings = Settings(database_url=sqlite_url, heartbeat_seconds=0.2, poll_seconds=0.05)
+    canceller = threading.Thread(target=cancel_once_running)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client, caplog.at_level("INFO", "raildyn.dask"):
+        canceller.start()
+        DaskBridge(settings, worker_tasks(), client, Lifetime(exit_when_idle=1.0)).run()
+    canceller.join()
+    with db.read_session() as session:
+        assert session.get(Job, job_id).state == jobs.CANCELLED
+    assert f"discarded the result of job {job_id} attempt 1 (cancelled)" in caplog.text
+    db.dispose()
