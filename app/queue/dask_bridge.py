@@ -197,9 +197,9 @@ class DaskBridge:
 
     def _wait_some(self) -> list[Running]:
         """The jobs whose Dask task ended within one poll (an idle bridge waits for a
-        wake-up instead)."""
+        wake-up instead, at most a heartbeat: its liveness row is renewed on the beat)."""
         if not self.running:
-            self.wakeup.wait(self.wakeup.poll_seconds)
+            self.wakeup.wait(min(self.wakeup.poll_seconds, self.settings.heartbeat_seconds))
             return []
         futures = [r.future for r in self.running.values()]
         try:

@@ -217,14 +217,14 @@ def test_kill_9_of_a_dask_worker_and_of_the_bridge_writes_every_point_once(sqlit
 
 
 def test_a_cancelled_running_chunk_is_recorded_cancelled_and_its_result_discarded(
-        sqlite_url, caplog):
+        database_url, caplog):
     import threading
 
     from app.cli.worker import worker_tasks
     from app.queue.dask_bridge import DaskBridge
     from app.queue.worker import Lifetime
 
-    db = Database(sqlite_url)
+    db = Database(database_url)
     with db.write_session() as session:
         job = jobs.enqueue(session, "noop", payload={"seconds": 2.0}, max_attempts=1,
                            timeout=60.0)
@@ -240,7 +240,7 @@ def test_a_cancelled_running_chunk_is_recorded_cancelled_and_its_result_discarde
         with db.write_session() as session:
             jobs.request_cancel(session, [session.get(Job, job_id)])
 
-    settings = Settings(database_url=sqlite_url, heartbeat_seconds=0.2, poll_seconds=0.05)
+    settings = Settings(database_url=database_url, heartbeat_seconds=0.2, poll_seconds=0.05)
     canceller = threading.Thread(target=cancel_once_running)
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
                                   dashboard_address=None) as cluster, \
