@@ -75,7 +75,7 @@ def worker(
     executor: Executor = typer.Option(
         Executor.local, "--executor",
         help="local: worker processes on this machine; dask: one bridge process that hands "
-        "study chunks to the Dask cluster at --scheduler (extra raildyn[hpc])."
+        "study chunks to the Dask cluster at --scheduler (the hpc extra)."
     ),
     scheduler: str | None = typer.Option(
         None, "--scheduler", metavar="ADDRESS",
