@@ -27,7 +27,10 @@ Signs as ``solver.creep.kalker`` (forces on the wheel, opposing the creepage).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from solver.creep.fastsim import ASPECT_RANGE
@@ -46,6 +49,44 @@ def falling_friction(static: ArrayLike, slip_velocity: ArrayLike, ratio: float,
     return result
 
 
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
+def patch_forces(xi, eta, phi, normal_force, a, b, friction, f11, f12, f33, speed, k_a, k_s,  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
+                 friction_ratio, friction_decay):
+    """(F_x, F_y N) of one patch by Polach (module docstring) from its linear coefficients
+    f11 = G ab C22, f12 = G (ab)^{3/2} C23, f33 = G ab C11 (N, N·m, N): G ab c_jj s =
+    |(f33 ξ, f11 η)| and G b (ab)^{1/2} C23 = f12/a. ``friction`` μ0, ``speed`` V (m/s)."""
+    s_c_eta = eta + phi * a
+    eta_c = s_c_eta if abs(s_c_eta) > abs(eta) else eta
+    s_c = math.sqrt(xi * xi + eta_c * eta_c)
+    if normal_force <= 0.0 or s_c <= 0.0:
+        return 0.0, 0.0
+    w = abs(speed * s_c)
+    mu = friction * ((1.0 - friction_ratio) * math.exp(-friction_decay * w) + friction_ratio)
+    s = math.sqrt(xi * xi + eta * eta)
+    stiffness = math.sqrt((f33 * xi) ** 2 + (f11 * eta) ** 2) / s if s > 0.0 else f11
+    eps = math.pi * stiffness * s_c / (4.0 * normal_force * mu)
+    force = 2.0 * normal_force * mu / math.pi * (k_a * eps / (1.0 + (k_a * eps) ** 2)
+                                                  + math.atan(k_s * eps))
+    k_spin = 1.0 + 6.3 * (1.0 - math.exp(-a / b))
+    eps_m = 8.0 / 3.0 * (f12 / a) * s_c / (k_spin * normal_force * mu)
+    delta = (eps_m ** 2 - 1.0) / (eps_m ** 2 + 1.0)
+    k_m = (abs(eps_m) * (delta ** 3 / 3.0 - delta ** 2 / 2.0 + 1.0 / 6.0)
+           - math.sqrt((1.0 - delta ** 2) ** 3) / 3.0)
+    spin_force = -9.0 / 16.0 * a * normal_force * mu * k_m * k_spin * phi / s_c
+    return -force * xi / s_c, -force * eta / s_c - spin_force
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
+def _each_patch(xi, eta, phi, normal_force, a, b, friction, f11, f12, f33, speed, k_a, k_s,  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
+                friction_ratio, friction_decay, out):
+    for k in range(xi.size):
+        out[k, 0], out[k, 1] = patch_forces(
+            xi[k], eta[k], phi[k], normal_force[k], a[k], b[k], friction[k], f11[k], f12[k],
+            f33[k], speed, k_a, k_s, friction_ratio, friction_decay)
+
+
 def polach(xi: ArrayLike, eta: ArrayLike, phi: ArrayLike, normal_force: ArrayLike,
            a: ArrayLike, b: ArrayLike, *, friction: ArrayLike, shear_modulus: float,
            poisson: float, speed: float = 0.0, k_a: float = 1.0, k_s: float = 1.0,
@@ -59,33 +100,18 @@ def polach(xi: ArrayLike, eta: ArrayLike, phi: ArrayLike, normal_force: ArrayLik
         raise ValueError("Polach's reduction factors need 0 < k_s <= k_a <= 1")
     if not 0.0 < friction_ratio <= 1.0 or friction_decay < 0.0:
         raise ValueError("falling friction needs 0 < A <= 1 and B >= 0 (s/m)")
-    xi, eta, phi, load, a, b, mu0 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (
+    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (
         xi, eta, phi, normal_force, a, b, friction)))
-    loaded = load > 0.0
-    load = np.where(loaded, load, 1.0)
-    a, b = np.where(loaded, a, 1.0), np.where(loaded, b, 1.0)
-    ratio = np.clip(a / b, *ASPECT_RANGE)
+    shape = arrays[0].shape
+    flat = [np.ascontiguousarray(v.ravel()) for v in arrays]
+    loaded = flat[3] > 0.0
+    sa, sb = np.where(loaded, flat[4], 1.0), np.where(loaded, flat[5], 1.0)
+    ratio = np.clip(sa / sb, *ASPECT_RANGE)
+    area = shear_modulus * sa * sb
     c11, c22, c23 = (kalker_coefficient(n, ratio, poisson) for n in ("C11", "C22", "C23"))
-    g = shear_modulus
-    s = np.hypot(xi, eta)
-    eta_spin = eta + phi * a
-    eta_c = np.where(np.abs(eta_spin) > np.abs(eta), eta_spin, eta)
-    s_c = np.hypot(xi, eta_c)
-    sliding = s_c > 0.0
-    s_c = np.where(sliding, s_c, 1.0)
-    mu = falling_friction(mu0, speed * s_c, friction_ratio, friction_decay)
-    safe_s = np.where(s > 0.0, s, 1.0)
-    c_jj = np.where(s > 0.0, np.hypot(c11 * xi / safe_s, c22 * eta / safe_s), c22)
-    eps = g * np.pi * a * b * c_jj * s_c / (4.0 * load * mu)
-    force = 2.0 * load * mu / np.pi * (k_a * eps / (1.0 + (k_a * eps) ** 2)
-                                       + np.arctan(k_s * eps))
-    k_spin = 1.0 + 6.3 * (1.0 - np.exp(-a / b))
-    eps_m = 8.0 / 3.0 * g * b * np.sqrt(a * b) * c23 * s_c / (k_spin * load * mu)
-    delta = (eps_m ** 2 - 1.0) / (eps_m ** 2 + 1.0)
-    k_m = (np.abs(eps_m) * (delta ** 3 / 3.0 - delta ** 2 / 2.0 + 1.0 / 6.0)
-           - np.sqrt((1.0 - delta ** 2) ** 3) / 3.0)
-    spin_force = -9.0 / 16.0 * a * load * mu * k_m * k_spin * phi / s_c
-    keep = loaded & sliding
-    fx = np.where(keep, -force * xi / s_c, 0.0)
-    fy = np.where(keep, -force * eta / s_c - spin_force, 0.0)
+    out = np.zeros((flat[0].size, 2))
+    _each_patch(*flat[:4], sa, sb, flat[6], area * c22, area * np.sqrt(sa * sb) * c23,  # type: ignore[call-arg]  # mypy sees numba's Dispatcher.__call__ without *args
+                area * c11, float(speed), float(k_a), float(k_s), float(friction_ratio),
+                float(friction_decay), out)
+    fx, fy = out[:, 0].reshape(shape), out[:, 1].reshape(shape)
     return fx, fy, np.zeros_like(fx)
