@@ -40,6 +40,7 @@ from solver.assembly.bodies import POSE
 from solver.assembly.curving_kernel import equations, newton_step
 from solver.assembly.model import VehicleModel
 from solver.contact.tables import pair_constraints
+from solver.creep.compiled import law_index
 from solver.curving.analysis import hertz_coefficient_set, power_balance_error
 from solver.curving.contact import ContactArrays
 from solver.curving.track import Curve
@@ -113,18 +114,21 @@ def load_shift(model: VehicleModel, cant_deficiency: float, contact_half_distanc
 
 def profile_contact(wheel: str, rail: str, axle_load: float, shift: float = 0.0, *,
                     friction: float, creep_fraction: float = 1.0,
-                    rail_stiffness: float | None = None) -> WheelsetContactModel:
+                    rail_stiffness: float | None = None,
+                    creep_law: str = "mit-heuristic") -> WheelsetContactModel:
     """The wheelset contact model of a built-in (or file) profile pair on its default track
     layout: constraint table, Kalker coefficients of the Hertz ellipses at the static wheel
     load, wheel loads axle_load/2 ± ``shift`` (left outer on a right-hand curve), rigid
-    rails unless ``rail_stiffness`` (N/m per rail)."""
+    rails unless ``rail_stiffness`` (N/m per rail); ``creep_law`` a name of
+    ``solver.creep.compiled.COMPILED_LAWS``."""
     table = pair_constraints(wheel, rail)
     return WheelsetContactModel(
         table=table,
         coefficients=hertz_coefficient_set(wheel, rail, table, axle_load / 2, creep_fraction),
         friction=friction, wheel_loads=axle_load / 2 + np.array([shift, -shift]),
         drive_torque=0.0, rail_stiffness=rail_stiffness,
-        switch_excursion=table.flange_contact_displacement(), arrays=ContactArrays.of(table))
+        switch_excursion=table.flange_contact_displacement(), arrays=ContactArrays.of(table),
+        creep_law=law_index(creep_law))
 
 
 class AssembledCurving:

@@ -30,6 +30,8 @@ from solver.assembly.model import VehicleModel
 from solver.contact.geometry import LEFT, RIGHT, TREAD
 from solver.contact.table import CentreCoefficients, ConstraintTable
 from solver.contact.tables import pair_constraints
+from solver.creep.compiled import check_recoverable, law_index
+from solver.creep.laws import CreepLawName
 from solver.mechanics.system import LinearSystem
 from solver.nonlinear.limit_cycle import measure_oscillation
 from solver.nonlinear.simulation import SimulationResult
@@ -48,8 +50,8 @@ from solver.stability.wheelrail import (
 Array = NDArray[np.float64]
 AssembledSpec = VehicleSpec | LocomotiveSpec | ThreePieceFreightCarSpec
 Configuration = Literal["vehicle", "truck6"]
-CreepLaw = Literal["mit-heuristic"]
-"""A creep law of ``solver.assembly.nonlinear_kernel.CREEP_LAWS``."""
+CreepLaw = CreepLawName
+"""A creep law of ``solver.assembly.nonlinear_kernel.CREEP_LAWS`` (``wheel_rail.creep_law``)."""
 
 FLANGE_STIFFNESS = 14.67e7
 """N/m: lateral stiffness of the flange contact, the rail's lateral stiffness K_R of Kanoje
@@ -144,14 +146,15 @@ class NonlinearContact:
     ``friction_coefficient``: μ (default the spec's, else :data:`FRICTION`);
     ``flange_clearance`` (m; default the table's, else :data:`FLANGE_CLEARANCE`);
     ``flange_stiffness`` N/m; ``creep_law`` the name of a law of the ``solver.creep``
-    interface the kernel dispatches to (``nonlinear_kernel.CREEP_LAWS``).
+    interface the kernel dispatches to (``nonlinear_kernel.CREEP_LAWS``; default the spec's
+    ``wheel_rail.creep_law``).
     """
 
     geometry: Literal["linear", "table"] | ConstraintTable = "linear"
     friction_coefficient: float | None = None
     flange_clearance: float | None = None
     flange_stiffness: float = FLANGE_STIFFNESS
-    creep_law: CreepLaw = "mit-heuristic"
+    creep_law: CreepLaw | None = None
 
 
 def assembled_model(spec: AssembledSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS,
@@ -310,7 +313,10 @@ def _parameters(spec: Any, geometry: ContactGeometry, contact: NonlinearContact,
     centre = geometry.y.size // 2
     p[kernel.ANGLE_LEFT_CENTRE] = geometry.angle_left[centre]
     p[kernel.ANGLE_RIGHT_CENTRE] = geometry.angle_right[centre]
-    p[kernel.CREEP_LAW] = kernel.CREEP_LAWS.index(contact.creep_law)
+    law = contact.creep_law or spec.wheel_rail.creep_law
+    if law in ("fastsim", "polach"):
+        check_recoverable(f11, f12, f22)
+    p[kernel.CREEP_LAW] = law_index(law)
     return p
 
 

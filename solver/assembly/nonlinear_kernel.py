@@ -12,7 +12,8 @@ uniform grid: rolling-radius difference Δr = r_L - r_R, tread contact angles δ
 wheelset roll φ and its slope dφ/dy. Creepages of wheel s (+1 left, -1 right) (C-6, C-7):
     ξx = -s(aψ̇/V + Δr/(2 r0)),   ξy = ẏ/V - ψ,   ξsp = ψ̇/V - s(δ_s - δ_s(0))/r0,
 forces on the wheel from the creep law (``solver.creep``: Kalker's linear forces at the
-static wheel load W/2, saturated; App. G's heuristic by default), summed (C-22, C-25):
+static wheel load W/2, saturated; App. G's heuristic by default, or Kalker linear,
+FASTSIM or Polach: ``wheel_rail.creep_law``), summed (C-22, C-25):
     F_cr = Σ F_y,s,   T_cr = -a Σ s F_x,s + Σ M_z,s.
 The spin creepage is taken from the centred contact angle δ_s(0): that part is equal and
 opposite on the two wheels, cancels from App. C's linear sums and would otherwise saturate
@@ -43,7 +44,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from solver.creep import heuristic
+from solver.creep.compiled import COMPILED_LAWS, patch_creep
 
 # Entries of the parameter vector ``p``.
 (SPEED, HALF_DISTANCE, ROLLING_RADIUS, WHEEL_LOAD, GRAVITY_LOAD, F11, F12, F22, F33,
@@ -55,9 +56,9 @@ N·m², N) with the f12 sign applied; FRICTION μ; GYROSCOPIC g·I_wy kg·m²; F
 y_fc m; FLANGE_STIFFNESS k_f N/m; GRID_START, GRID_STEP the geometry grid's first node and
 spacing, m; ANGLE_*_CENTRE δ_s(0) rad; CREEP_LAW the law's index in CREEP_LAWS."""
 
-CREEP_LAWS = ("mit-heuristic",)
-"""Names of the creep laws :func:`creep` dispatches to, by index: "mit-heuristic" is App. G's
-(``solver.creep.heuristic.creep_forces``)."""
+CREEP_LAWS = COMPILED_LAWS
+"""Names of the creep laws :func:`creep` dispatches to, by index (``solver.creep.compiled``:
+index 0 is App. G's heuristic, then Kalker linear, FASTSIM and Polach)."""
 
 # Rows of the geometry array ``g`` (one column per grid node): the values of Δr, δ_L, δ_R,
 # φ, then their slopes d/dy in the same order (row + N_FUNCTIONS).
@@ -68,10 +69,8 @@ N_GEOMETRY = 2 * N_FUNCTIONS
 @njit(cache=True)
 def creep(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law):
     """(F_x, F_y, M_z) on the wheel of one patch by the law of index ``law`` in
-    :data:`CREEP_LAWS` (arguments as ``solver.creep.heuristic.creep_forces``)."""
-    if law == 0:
-        return heuristic.creep_forces(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction)
-    raise ValueError("unknown creep law index")
+    :data:`CREEP_LAWS` (``solver.creep.compiled.patch_creep``)."""
+    return patch_creep(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law)
 
 
 @njit(cache=True)

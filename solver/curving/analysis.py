@@ -11,6 +11,7 @@ import numpy as np
 from solver.contact.patches import patches
 from solver.contact.table import JUMP, ConstraintTable
 from solver.contact.tables import pair_table
+from solver.creep.compiled import law_index
 from solver.curving.contact import ContactArrays, CreepCoefficientSet
 from solver.curving.result import (
     ContactType,
@@ -154,6 +155,7 @@ def contact_model(spec: VehicleSpec, condition: Curve | None = None,
         rail_stiffness=wr.rail_lateral_stiffness,
         switch_excursion=geometry.switch_excursion,
         arrays=geometry.arrays,
+        creep_law=law_index(wr.creep_law),
     )
 
 

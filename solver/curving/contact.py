@@ -15,8 +15,10 @@ exact for a wheelset with yaw ψ (angle of attack) and roll φ on a curve of cur
   axes t1 (longitudinal), t2 = n × t1 (lateral) and along n (spin). Both surfaces turn
   about their own axes, so the slip lies exactly in the common tangent plane and normal
   forces do no work: the power balance (F-30..F-33) holds to solver accuracy.
-* Creep forces: the heuristic law of App. G (:func:`solver.creep.heuristic.creep_forces`)
-  with the patch's coefficients scaled to its normal load (G-10).
+* Creep forces: the law ``wheel_rail.creep_law`` names, by its index in
+  ``solver.creep.compiled.COMPILED_LAWS`` (App. G's heuristic,
+  :func:`solver.creep.heuristic.creep_forces`, by default), with the patch's coefficients
+  scaled to its normal load (G-10).
 
 The per-patch arithmetic is one numba-compiled kernel (the curving solver evaluates it
 hundreds of times per truck); :func:`wheelset_contact` wraps its output in named arrays.
@@ -34,7 +36,7 @@ from numba import njit
 from numpy.typing import NDArray
 
 from solver.contact.table import ConstraintTable
-from solver.creep.heuristic import creep_forces
+from solver.creep.compiled import patch_creep
 
 Array = NDArray[np.float64]
 
@@ -151,19 +153,21 @@ class PatchState:
 
 def wheelset_contact(arrays: ContactArrays, excursions: Array, lateral: float, yaw: float,
                      spin: float, curvature: float, nominal_radius: float, loads: Array,
-                     coefficients: CreepCoefficientSet, friction: float) -> PatchState:
+                     coefficients: CreepCoefficientSet, friction: float, law: int = 0
+                     ) -> PatchState:
     """All four patches of a wheelset (module docstring).
 
     ``excursions``: net wheel/rail lateral excursion of the left and right wheel (m, clipped
     to the table); ``lateral``: wheelset centre offset from the track centre line (m);
     ``yaw``: angle of attack (rad); ``spin``: β with Ω = (1+β)V/r0; ``loads``: normal
-    load of each patch (2, 2), N.
+    load of each patch (2, 2), N; ``law``: index of the creep law in
+    ``solver.creep.compiled.COMPILED_LAWS`` (0 = App. G's heuristic).
     """
     out, axle = np.empty((2, 2, FIELDS)), np.empty(3)
     _patches(arrays.y, arrays.lateral_position, arrays.rolling_radius, arrays.contact_angle,
              arrays.roll, excursions, lateral, yaw, spin, curvature,
              nominal_radius, loads, coefficients.f11, coefficients.f12, coefficients.f22,
-             coefficients.f33, coefficients.nominal_load, friction, out, axle)
+             coefficients.f33, coefficients.nominal_load, friction, law, out, axle)
     return PatchState(out, axle)
 
 
@@ -210,7 +214,7 @@ def _cross(a, b, out):  # type: ignore[no-untyped-def]  # numba kernel: numba ty
 @njit(cache=True)
 def _patches(y, lateral_position, rolling_radius, contact_angle, roll_table, excursions,  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
              lateral, yaw, spin, curvature, r0, loads, f11, f12, f22, f33, nominal_load,
-             friction, out, axle):
+             friction, law, out, axle):
     mean_i, mean_w = _interp_row(y, 0.5 * (excursions[0] + excursions[1]))
     roll = roll_table[mean_i] * (1 - mean_w) + roll_table[mean_i + 1] * mean_w
     cy, sy, cr, sr = np.cos(yaw), np.sin(yaw), np.cos(roll), np.sin(roll)
@@ -257,7 +261,8 @@ def _patches(y, lateral_position, rolling_radius, contact_angle, roll_table, exc
             a12 = ratio * (f12[i, side, region] * (1 - w) + f12[i + 1, side, region] * w)
             a22 = r23 * r23 * (f22[i, side, region] * (1 - w) + f22[i + 1, side, region] * w)
             a33 = r23 * (f33[i, side, region] * (1 - w) + f33[i + 1, side, region] * w)
-            fx, fy, mz = creep_forces(xi_x, xi_y, xi_sp, load, a11, a12, a22, a33, friction)
+            fx, fy, mz = patch_creep(xi_x, xi_y, xi_sp, load, a11, a12, a22, a33, friction,
+                                     law)
             nl = loads[side, region]
             for r in range(3):
                 force[r] = nl * normal[r] + fx * t1[r] + fy * t2[r]

@@ -19,6 +19,13 @@ output and follows the same chain:
   F = ε(β) F' with dε/dβ from :func:`solver.creep.heuristic.saturation_slope`. At zero load
   the derivative is the one-sided limit from positive load (the law is fully saturated
   there: F → μN F'/F'_r), which is what a forward difference in the flange share sees.
+  The other compiled laws (Kalker linear, FASTSIM, Polach: ``wheel_rail.creep_law``) are
+  differentiated by central differences of the compiled law in its eight inputs (creepages,
+  load, coefficients; :func:`_creep_difference_tangent`), the rest of the chain exactly.
+  FASTSIM's discrete force is piecewise smooth in the creepages (an element changes from
+  adhesion to slip): the difference quotient is a secant across at most one such change,
+  enough for Newton's method, which converges on the residual (the equations themselves
+  are exact).
 
 tests/curving/test_tangents.py checks every entry against central differences.
 """
@@ -28,6 +35,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from solver.creep.compiled import patch_creep
 from solver.creep.heuristic import saturation, saturation_slope
 from solver.curving.contact import (
     AZIMUTH,
@@ -41,6 +49,14 @@ from solver.curving.contact import (
     POSITION,
     _interp_row,
 )
+
+CREEPAGE_STEP = 1e-7
+"""Step of the central differences of a law in ξx and ξy (-): well inside the linear range
+of a tread patch (saturation begins near 1e-3) and far above rounding (~1e-16/1e-7)."""
+SPIN_STEP = 1e-5
+"""Step in ξsp (1/m): the spin creepage of a tread patch is ~1e-2/m, of a flange ~1/m."""
+RELATIVE_STEP = 1e-6
+"""Relative step in the patch load (of N0) and in each coefficient."""
 
 _P, _N, _T1, _T2 = POSITION.start, NORMAL.start, LONGITUDINAL.start, LATERAL.start
 _XI, _F, _FORCE = CREEPAGE.start, CREEP.start, FORCE.start
@@ -163,6 +179,63 @@ def _creep_tangent(xi, d_xi, raw_load, d_load, coefficients, d_coefficients,
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
+def _law_at(inputs, nominal_load, friction, law):
+    """(F_x, F_y, M_z) of the law of index ``law`` at inputs (ξx, ξy, ξsp, N, f11, f12,
+    f22, f33 at the nominal load), the coefficients scaled to N as the kernel does (G-10)."""
+    load = max(inputs[3], 0.0)
+    ratio = load / nominal_load
+    r23 = ratio ** (2.0 / 3.0)
+    return patch_creep(inputs[0], inputs[1], inputs[2], load, r23 * inputs[4],
+                       ratio * inputs[5], r23 * r23 * inputs[6], r23 * inputs[7], friction,
+                       law)
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
+def _creep_difference_tangent(xi, d_xi, raw_load, d_load, coefficients, d_coefficients,
+                              nominal_load, friction, law, d_creep):
+    """d(F_x, F_y, M_z) of any compiled law (Kalker linear, FASTSIM, Polach) at one patch,
+    (3, n), by central differences of the law in its eight inputs (module docstring; the
+    heuristic keeps :func:`_creep_tangent`'s exact form). Steps: :data:`CREEPAGE_STEP` in
+    ξx, ξy, :data:`SPIN_STEP` (1/m) in ξsp, :data:`RELATIVE_STEP` of N0 in the load and of
+    each coefficient; at zero load the load difference is one-sided (forward), as the
+    flange share sees it."""
+    d_creep[:, :] = 0.0
+    if raw_load < 0.0:
+        return
+    base = np.empty(8)
+    base[0], base[1], base[2], base[3] = xi[0], xi[1], xi[2], raw_load
+    base[4:] = coefficients
+    steps = np.empty(8)
+    steps[0], steps[1], steps[2] = CREEPAGE_STEP, CREEPAGE_STEP, SPIN_STEP
+    steps[3] = RELATIVE_STEP * nominal_load
+    for m in range(4):
+        steps[4 + m] = RELATIVE_STEP * max(abs(coefficients[m]), 1e-300)
+    slopes = np.empty((3, 8))
+    trial = base.copy()
+    for j in range(8):
+        trial[j] = base[j] + steps[j]
+        plus = _law_at(trial, nominal_load, friction, law)
+        if j == 3 and raw_load - steps[j] < 0.0:
+            trial[j], width = base[j], steps[j]
+        else:
+            trial[j], width = base[j] - steps[j], 2.0 * steps[j]
+        minus = _law_at(trial, nominal_load, friction, law)
+        trial[j] = base[j]
+        for r in range(3):
+            slopes[r, j] = (plus[r] - minus[r]) / width
+    for k in range(d_load.size):
+        for r in range(3):
+            total = slopes[r, 3] * d_load[k]
+            for j in range(3):
+                total += slopes[r, j] * d_xi[j, k]
+            for m in range(4):
+                total += slopes[r, 4 + m] * d_coefficients[m, k]
+            d_creep[r, k] = total
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
 def _azimuth_tangent(point, normal, point_a, normal_a, d_point, d_normal, lateral, d_lateral,
                      curvature):
     """Adds dα·(∂P/∂α, ∂n/∂α) to d_point, d_normal, dα = -g_p/g_α (module docstring)."""
@@ -181,7 +254,7 @@ def _azimuth_tangent(point, normal, point_a, normal_a, d_point, d_normal, latera
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
 def patch_tangents(y, lateral_position, rolling_radius, contact_angle, roll_table, f11, f12,
-                   f22, f33, nominal_load, friction, r0, excursions, lateral, yaw, spin,
+                   f22, f33, nominal_load, friction, law, r0, excursions, lateral, yaw, spin,
                    curvature, patches, axle, d_excursions, d_lateral, d_yaw, d_spin, d_loads,
                    d_force, d_moment, d_axle):
     """Derivatives (module docstring) of each patch's force and moment, d_force and d_moment
@@ -267,8 +340,13 @@ def patch_tangents(y, lateral_position, rolling_radius, contact_angle, roll_tabl
             coefficients[1] = _coefficient(f12, i, w, side, region, d_w, d_coefficients[1])
             coefficients[2] = _coefficient(f22, i, w, side, region, d_w, d_coefficients[2])
             coefficients[3] = _coefficient(f33, i, w, side, region, d_w, d_coefficients[3])
-            _creep_tangent(o[_XI:_XI + 3], d_xi, o[LOAD], d_loads[side, region], coefficients,
-                           d_coefficients, nominal_load, friction, d_creep)
+            if law == 0:
+                _creep_tangent(o[_XI:_XI + 3], d_xi, o[LOAD], d_loads[side, region],
+                               coefficients, d_coefficients, nominal_load, friction, d_creep)
+            else:
+                _creep_difference_tangent(o[_XI:_XI + 3], d_xi, o[LOAD], d_loads[side, region],
+                                          coefficients, d_coefficients, nominal_load,
+                                          friction, law, d_creep)
             # F = N n + F_x t1 + F_y t2; M = P × F + M_z n
             load, fx, fy, mz = o[LOAD], o[_F], o[_F + 1], o[_F + 2]
             force = o[_FORCE:_FORCE + 3]

@@ -61,6 +61,7 @@ class WheelsetContactModel:
     rail_stiffness: float | None  # N/m per rail, None = rigid
     switch_excursion: float | None  # y_sw, m; None: the flange never touches in the table
     arrays: ContactArrays
+    creep_law: int = 0  # index in solver.creep.compiled.COMPILED_LAWS (0: App. G)
 
     @cached_property
     def nominal_radius(self) -> float:
@@ -86,7 +87,7 @@ class WheelsetContactModel:
                 self.nominal_radius, np.ascontiguousarray(self.wheel_loads, dtype=float),
                 self.drive_torque, self.rail_stiffness or 0.0,
                 np.nan if self.switch_excursion is None else self.switch_excursion,
-                self.load_scale)
+                self.load_scale, self.creep_law)
 
 
 @dataclass(frozen=True)
@@ -121,7 +122,7 @@ def evaluate(model: WheelsetContactModel, lateral: float, yaw: float, unknowns: 
     loads = unknowns[:2, None] * np.stack([1.0 - share, share], axis=1)
     patches = wheelset_contact(model.arrays, lateral - rails, lateral, yaw, unknowns[4],
                                curvature, model.nominal_radius, loads, model.coefficients,
-                               model.friction)
+                               model.friction, model.creep_law)
     state = WheelsetState(lateral, yaw, unknowns[4], model.nominal_radius, share, rails, patches)
     out = outputs(model, lateral, yaw, unknowns, curvature)
     return state, out[2:]
@@ -158,12 +159,12 @@ _FORCE, _MOMENT = FORCE.start, MOMENT.start
 @njit(cache=True)
 def _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
              nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
-             scale, lateral, yaw, unknowns, curvature, out, patches, axle):
+             scale, law, lateral, yaw, unknowns, curvature, out, patches, axle):
     flexible = unknowns.size > 5
     excursions, loads = _kernel_inputs(lateral, unknowns)
     _patches(y, lateral_position, rolling_radius, contact_angle, roll, excursions, lateral,
              yaw, unknowns[4], curvature, r0, loads, f11, f12, f22, f33, nominal_load,
-             friction, patches, axle)
+             friction, law, patches, axle)
     moment = np.zeros(3)
     out[0] = 0.0
     for s in range(2):
@@ -224,19 +225,19 @@ def _input_tangents(unknowns, n):  # type: ignore[no-untyped-def]  # numba kerne
 @njit(cache=True)
 def _jacobian(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,  # type: ignore[no-untyped-def]  # numba kernel: numba types the arguments at compile time
               nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
-              scale, lateral, yaw, unknowns, curvature, out, jac):
+              scale, law, lateral, yaw, unknowns, curvature, out, jac):
     """:func:`_outputs` and d(out)/dv, v = (y, ψ, unknowns), the rows differentiated as
     :func:`_outputs` builds them from the patch tangents."""
     n = out.size
     patches, axle = np.empty((2, 2, FIELDS)), np.empty(3)
     _outputs(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22, f33,
              nominal_load, friction, r0, wheel_loads, drive_torque, rail_stiffness, switch,
-             scale, lateral, yaw, unknowns, curvature, out, patches, axle)
+             scale, law, lateral, yaw, unknowns, curvature, out, patches, axle)
     excursions, _ = _kernel_inputs(lateral, unknowns)
     d_excursions, d_lateral, d_yaw, d_spin, d_loads = _input_tangents(unknowns, n)
     d_force, d_moment, d_axle = np.empty((2, 2, 3, n)), np.empty((2, 2, 3, n)), np.empty((3, n))
     patch_tangents(y, lateral_position, rolling_radius, contact_angle, roll, f11, f12, f22,
-                   f33, nominal_load, friction, r0, excursions, lateral, yaw, unknowns[4],
+                   f33, nominal_load, friction, law, r0, excursions, lateral, yaw, unknowns[4],
                    curvature, patches, axle, d_excursions, d_lateral, d_yaw, d_spin, d_loads,
                    d_force, d_moment, d_axle)
     moment = np.zeros(3)

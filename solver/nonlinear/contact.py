@@ -4,7 +4,8 @@ Idealised profile (Section 2): tread of constant conicity λ up to the flange cl
 at y_FC a second patch on the flange (contact angle δ_F, radius r_F) joins the tread patch
 (two-point contact, Sections 3.4-3.8) while the flanging rail moves with the wheelset.
 Per patch: creepages with roll, spin and yaw (3.1/3.5), Kalker forces with load scaling,
-heuristic saturation (``solver.creep.heuristic.creep_forces``), resolution to track
+heuristic saturation (``solver.creep.heuristic.creep_forces``; or the law
+``wheel_rail.creep_law`` names, ``solver.creep.compiled``), resolution to track
 axes; normal loads from vertical, roll and (two-point) lateral balance (3.2/3.7). Creep
 forces and normal loads depend on each other; they are iterated to a fixed point (1e-6 N), so
 that the forces are the same on both sides of a flange release (flange load zero) and smooth
@@ -16,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from solver.creep import heuristic
+from solver.creep.compiled import patch_creep
 from solver.nonlinear import dense
 from solver.nonlinear import parameters as P
 
@@ -125,8 +126,9 @@ def _creep(w, slip, phi, phidot, psi, psidot, p):
     ξx = (V − R θ̇ ∓ a ψ̇)/V, ξy = [ẏ_W + R(φ̇ − θ̇ ψ)]/[V cos(δ ± φ)],
     ξsp = [∓θ̇ sin(δ ± φ) + (ψ̇ + φ θ̇) cos(δ ± φ)]/V (upper sign left), θ̇ = V/r_0;
     F'x = −f33 ξx, F'y = −f11 ξy − f12 ξsp, M'z = f12 ξy − f22 ξsp with the coefficients of
-    ``load_scaled_coefficients``; saturated by ``solver.creep.heuristic.creep_forces``
-    (ε(β), β = √(F'x² + F'y²)/(μ F_N)).
+    ``load_scaled_coefficients``; saturated by the law ``wheel_rail.creep_law``
+    (``solver.creep.compiled.patch_creep``: by default the heuristic ε(β),
+    β = √(F'x² + F'y²)/(μ F_N)).
     """
     speed = p[P.SPEED]
     a = p[P.CONTACT_HALF_DISTANCE]
@@ -138,8 +140,8 @@ def _creep(w, slip, phi, phidot, psi, psidot, p):
         xi_x = (speed - radius * omega - side * a * psidot) / speed
         xi_y = (slip + radius * (phidot - omega * psi)) / (speed * c)
         xi_sp = (-side * omega * s + (psidot + phi * omega) * c) / speed
-        fx, fy, mz = heuristic.creep_forces(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33,
-                                            p[P.FRICTION])
+        fx, fy, mz = patch_creep(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, p[P.FRICTION],
+                                 int(p[P.CREEP_LAW]))
         w[CX, k] = fx
         w[CY, k] = fy * c
         w[CZ, k] = side * fy * s

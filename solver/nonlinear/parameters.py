@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from solver.creep.compiled import law_index
 from solver.spec.freight import FreightWagonSpec
 
 SPEED = 0
@@ -54,7 +55,9 @@ MASS_CARBODY = 40
 YAW_INERTIA_CARBODY = 41
 ROLL_INERTIA_CARBODY = 42
 FLANGE_TOLERANCE = 43
-N_PARAMETERS = 44
+CREEP_LAW = 44
+"""Index of ``wheel_rail.creep_law`` in ``solver.creep.compiled.COMPILED_LAWS``."""
+N_PARAMETERS = 45
 
 
 def pack(spec: FreightWagonSpec, speed: float) -> np.ndarray:
@@ -108,4 +111,5 @@ def pack(spec: FreightWagonSpec, speed: float) -> np.ndarray:
     p[MASS_CARBODY] = spec.carbody.mass
     p[YAW_INERTIA_CARBODY] = spec.carbody.yaw_inertia
     p[ROLL_INERTIA_CARBODY] = spec.carbody.roll_inertia
+    p[CREEP_LAW] = law_index(wr.creep_law)
     return p

@@ -16,6 +16,7 @@ from pydantic import Field, model_validator
 
 from solver.contact import two_zone
 from solver.contact.two_zone import TwoZoneProfile
+from solver.creep.laws import CreepLawName
 from solver.spec.base import SpecModel
 from solver.spec.geometry import Geometry
 from solver.spec.quantities import (
@@ -33,6 +34,7 @@ from solver.spec.quantities import (
     Stiffness,
     Torque,
 )
+from solver.spec.vehicle import check_creep_law
 
 
 class FreightCarbody(SpecModel):
@@ -154,7 +156,20 @@ class FreightWheelRail(SpecModel):
     nominal_normal_load: Force = Field(
         gt=0, description="F_N*, patch normal load at which the creep coefficients apply, N"
     )
+    creep_law: CreepLawName = Field(
+        default="mit-heuristic",
+        description=("Creep law of the nonlinear wagon model: 'mit-heuristic' (MIT App. G "
+                     "saturation, the default), 'kalker-linear' (unsaturated), 'fastsim' "
+                     "(Kalker 1982) or 'polach' (Polach 1999); FASTSIM and Polach use the "
+                     "contact ellipse recovered from f11, f12, f22 (docs/validation.md, "
+                     "\"Creep law of the curving and nonlinear models\")"),
+    )
     creep: FreightCreep
+
+    @model_validator(mode="after")
+    def _ellipse_for_the_law(self) -> FreightWheelRail:
+        check_creep_law(self.creep_law, self.creep)
+        return self
 
     def two_zone_profile(self, wheelset: FreightWheelset) -> TwoZoneProfile:
         """λ, δ_T, y_FC, δ_F, r_F of the model's wheel: measured on ``geometry`` when it is

@@ -9,13 +9,15 @@ secondary lateral per side (2 per truck), secondary yaw per truck.
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal
+from typing import ClassVar, Literal, Protocol
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from solver.contact.library import check_profile
 from solver.contact.table import ConstraintTable
 from solver.contact.tables import pair_constraints
+from solver.creep.compiled import check_recoverable
+from solver.creep.laws import CreepLawName
 from solver.spec.base import SpecError, SpecModel, check_trucks_fit
 from solver.spec.geometry import Geometry
 from solver.spec.quantities import (
@@ -224,6 +226,33 @@ class CreepCoefficients(SpecModel):
     f33: Force = Field(gt=0, description="f33, longitudinal creep coefficient, N")
 
 
+class PatchCoefficients(Protocol):
+    """Any spec group holding a patch's f11, f12, f22."""
+
+    @property
+    def f11(self) -> float: ...
+
+    @property
+    def f12(self) -> float: ...
+
+    @property
+    def f22(self) -> float: ...
+
+
+def check_creep_law(law: str, *patches: PatchCoefficients | None) -> None:
+    """ValueError naming ``creep_law`` if FASTSIM or Polach is chosen on coefficients that
+    hold no contact ellipse (``solver.creep.compiled.check_recoverable``)."""
+    if law not in ("fastsim", "polach"):
+        return
+    for patch in patches:
+        if patch is None:
+            continue
+        try:
+            check_recoverable(patch.f11, patch.f12, patch.f22)
+        except ValueError as exc:
+            raise ValueError(f"creep_law {law!r}: {exc}") from None
+
+
 LinearTerms = Literal["mit-app-c", "full"]
 """Which linear wheel/rail terms the stability models carry (``solver.stability.wheelrail``)."""
 
@@ -268,6 +297,14 @@ class WheelRail(SpecModel):
                      "the patch-load creep coefficients and the contact-point lever of the yaw "
                      "moment (docs/validation.md, \"Full linear wheel/rail terms\")"),
     )
+    creep_law: CreepLawName = Field(
+        default="mit-heuristic",
+        description=("Creep law of curving and the nonlinear models: 'mit-heuristic' (MIT App. G "
+                     "saturation, the default), 'kalker-linear' (unsaturated), 'fastsim' "
+                     "(Kalker 1982) or 'polach' (Polach 1999); FASTSIM and Polach use the "
+                     "contact ellipse recovered from f11, f12, f22 (docs/validation.md, "
+                     "\"Creep law of the curving and nonlinear models\")"),
+    )
     tread: CreepCoefficients = Field(description="Full-Kalker coefficients, tread patch")
     flange: CreepCoefficients = Field(description="Full-Kalker coefficients, flange patch")
     rail_lateral_stiffness: Stiffness | None = Field(
@@ -294,6 +331,7 @@ class WheelRail(SpecModel):
         if self.geometry is not None and (self.wheel_profile or self.rail_profile):
             raise ValueError("give wheel_rail.geometry or wheel_rail.wheel_profile/"
                              "rail_profile, not both")
+        check_creep_law(self.creep_law, self.tread, self.flange)
         return self
 
     def constraint_table(self) -> ConstraintTable:

@@ -11,11 +11,18 @@ from __future__ import annotations
 
 from typing import Protocol
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
+from solver.creep.laws import CreepLawName
 from solver.spec.base import SpecModel
 from solver.spec.quantities import Angle, Dimensionless, Force, Length
-from solver.spec.vehicle import CreepCoefficients, LinearTerms, WheelRail, Wheelset
+from solver.spec.vehicle import (
+    CreepCoefficients,
+    LinearTerms,
+    WheelRail,
+    Wheelset,
+    check_creep_law,
+)
 
 
 class LinearWheelRail(SpecModel):
@@ -50,9 +57,22 @@ class LinearWheelRail(SpecModel):
                      "the patch-load creep coefficients and the contact-point lever of the yaw "
                      "moment (docs/validation.md, \"Full linear wheel/rail terms\")"),
     )
+    creep_law: CreepLawName = Field(
+        default="mit-heuristic",
+        description=("Creep law of the nonlinear models: 'mit-heuristic' (MIT App. G "
+                     "saturation, the default), 'kalker-linear' (unsaturated), 'fastsim' "
+                     "(Kalker 1982) or 'polach' (Polach 1999); FASTSIM and Polach use the "
+                     "contact ellipse recovered from f11, f12, f22 (docs/validation.md, "
+                     "\"Creep law of the curving and nonlinear models\")"),
+    )
     tread: CreepCoefficients = Field(description="Full-Kalker coefficients, tread patch")
     wheel_profile: str | None = Field(default=None, description="Wheel profile name or file")
     rail_profile: str | None = Field(default=None, description="Rail profile name or file")
+
+    @model_validator(mode="after")
+    def _ellipse_for_the_law(self) -> LinearWheelRail:
+        check_creep_law(self.creep_law, self.tread)
+        return self
 
 
 class WheelRailVehicle(Protocol):
