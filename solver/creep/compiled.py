@@ -81,6 +81,16 @@ def patch_creep(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law):  # 
     """(F_x N, F_y N, M_z N·m) on the wheel of one patch by the law of index ``law`` in
     :data:`COMPILED_LAWS` (module docstring); arguments as
     ``solver.creep.heuristic.creep_forces``."""
+    return patch_creep_on_grid(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law,
+                               FASTSIM_GRID[0], FASTSIM_GRID[1])
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
+def patch_creep_on_grid(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law, strips,  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
+                        elements):
+    """:func:`patch_creep` with FASTSIM on a grid of ``strips`` × ``elements`` (the other
+    laws ignore it)."""
     if law == 0:
         return heuristic.creep_forces(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction)
     if load <= 0.0:
@@ -92,7 +102,7 @@ def patch_creep(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law):  # 
         scale = 8.0 * a * a * b / 3.0
         return fastsim.patch_forces(xi_x, xi_y, xi_sp, load, a, b, friction, scale / f33,
                                     scale / f11, np.pi * a ** 3 * b / (4.0 * f12),
-                                    FASTSIM_GRID[0], FASTSIM_GRID[1], fastsim.PARABOLIC)
+                                    strips, elements, fastsim.PARABOLIC)
     if law == 3:
         fx, fy = polach.patch_forces(xi_x, xi_y, xi_sp, load, a, b, friction, f11, f12, f33,
                                      0.0, 1.0, 1.0, 1.0, 0.0)

@@ -25,7 +25,7 @@ output and follows the same chain:
   FASTSIM's discrete force is piecewise smooth in the creepages (an element changes from
   adhesion to slip): the difference quotient is a secant across at most one such change,
   enough for Newton's method, which converges on the residual (the equations themselves
-  are exact).
+  are exact). FASTSIM is differentiated on the coarser :data:`JACOBIAN_GRID`.
 
 tests/curving/test_tangents.py checks every entry against central differences.
 """
@@ -35,7 +35,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from solver.creep.compiled import patch_creep
+from solver.creep.compiled import patch_creep_on_grid
 from solver.creep.heuristic import saturation, saturation_slope
 from solver.curving.contact import (
     AZIMUTH,
@@ -57,6 +57,12 @@ SPIN_STEP = 1e-5
 """Step in ξsp (1/m): the spin creepage of a tread patch is ~1e-2/m, of a flange ~1/m."""
 RELATIVE_STEP = 1e-6
 """Relative step in the patch load (of N0) and in each coefficient."""
+JACOBIAN_GRID = (8, 20)
+"""(strips, elements) of the FASTSIM differentiated for the Jacobian: an eighth of the
+default grid's cells (the residual keeps the default grid). Its slopes differ from the fine
+grid's by FASTSIM's discretisation error (a few per cent where the patch partly slides), so
+Newton's method converges linearly at about that rate instead of quadratically; 16 law
+calls per patch on the fine grid made the Jacobian ~30× the heuristic's solve."""
 
 _P, _N, _T1, _T2 = POSITION.start, NORMAL.start, LONGITUDINAL.start, LATERAL.start
 _XI, _F, _FORCE = CREEPAGE.start, CREEP.start, FORCE.start
@@ -185,9 +191,9 @@ def _law_at(inputs, nominal_load, friction, law):
     load = max(inputs[3], 0.0)
     ratio = load / nominal_load
     r23 = ratio ** (2.0 / 3.0)
-    return patch_creep(inputs[0], inputs[1], inputs[2], load, r23 * inputs[4],
-                       ratio * inputs[5], r23 * r23 * inputs[6], r23 * inputs[7], friction,
-                       law)
+    return patch_creep_on_grid(inputs[0], inputs[1], inputs[2], load, r23 * inputs[4],
+                               ratio * inputs[5], r23 * r23 * inputs[6], r23 * inputs[7],
+                               friction, law, JACOBIAN_GRID[0], JACOBIAN_GRID[1])
 
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
