@@ -55,6 +55,8 @@ _SPIN_RATIO = _C23 ** 2 / (_C22 * _C33)
 """q(a/b) on the grid :data:`_RATIO` (increasing; tests/creep/test_compiled.py)."""
 _SIZE_FACTOR = _C22 / _C23
 """C22/C23 on the same grid."""
+_ROOT_RATIO = np.sqrt(_RATIO)
+"""(a/b)^{1/2} on the same grid (interpolated in q: a = (ab)^{1/2} (a/b)^{1/2})."""
 
 
 def check_recoverable(f11: float, f12: float, f22: float) -> None:
@@ -69,10 +71,12 @@ def check_recoverable(f11: float, f12: float, f22: float) -> None:
 def semi_axes(f11, f12, f22):  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
     """(a, b) in m of the Hertz ellipse whose Kalker coefficients are f11, f12, f22 (module
     docstring; the sign of f12 is the consumer's convention and does not enter)."""
-    q = f12 * f12 / (f11 * f22)
-    ratio = np.exp(np.interp(q, _SPIN_RATIO, np.log(_RATIO)))
-    root_area = abs(f12) / f11 * np.interp(q, _SPIN_RATIO, _SIZE_FACTOR)
-    return root_area * np.sqrt(ratio), root_area / np.sqrt(ratio)
+    q = min(max(f12 * f12 / (f11 * f22), _SPIN_RATIO[0]), _SPIN_RATIO[-1])
+    k = min(max(np.searchsorted(_SPIN_RATIO, q) - 1, 0), _SPIN_RATIO.size - 2)
+    w = (q - _SPIN_RATIO[k]) / (_SPIN_RATIO[k + 1] - _SPIN_RATIO[k])
+    root_ratio = _ROOT_RATIO[k] * (1.0 - w) + _ROOT_RATIO[k + 1] * w
+    root_area = abs(f12) / f11 * (_SIZE_FACTOR[k] * (1.0 - w) + _SIZE_FACTOR[k + 1] * w)
+    return root_area * root_ratio, root_area / root_ratio
 
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.

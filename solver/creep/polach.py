@@ -61,8 +61,10 @@ def patch_forces(xi, eta, phi, normal_force, a, b, friction, f11, f12, f33, spee
     s_c = math.sqrt(xi * xi + eta_c * eta_c)
     if normal_force <= 0.0 or s_c <= 0.0:
         return 0.0, 0.0
-    w = abs(speed * s_c)
-    mu = friction * ((1.0 - friction_ratio) * math.exp(-friction_decay * w) + friction_ratio)
+    mu = friction
+    if friction_decay > 0.0:  # Polach 2005's falling friction (skipped: e^0 = 1)
+        w = abs(speed * s_c)
+        mu *= (1.0 - friction_ratio) * math.exp(-friction_decay * w) + friction_ratio
     s = math.sqrt(xi * xi + eta * eta)
     stiffness = math.sqrt((f33 * xi) ** 2 + (f11 * eta) ** 2) / s if s > 0.0 else f11
     eps = math.pi * stiffness * s_c / (4.0 * normal_force * mu)
