@@ -11,6 +11,7 @@ import numpy as np
 from solver.contact.patches import patches
 from solver.contact.table import JUMP, ConstraintTable
 from solver.contact.tables import pair_table
+from solver.creep.compiled import law_index
 from solver.curving.condition import CurveCondition, Misalignment
 from solver.curving.contact import ContactArrays, CreepCoefficientSet
 from solver.curving.result import (
@@ -155,6 +156,7 @@ def contact_model(spec: VehicleSpec, condition: Curve | None = None,
         rail_stiffness=wr.rail_lateral_stiffness,
         switch_excursion=geometry.switch_excursion,
         arrays=geometry.arrays,
+        creep_law=law_index(wr.creep_law),
     )
 
 
@@ -170,8 +172,8 @@ class Sweep:
     starts: dict[int, np.ndarray] = field(default_factory=dict)
     """Scaled unknowns of the last equilibrium per truck sign (+1 front, -1 rear; 0 the
     whole assembled vehicle, ``solver.curving.assembled``)."""
-    contacts: dict[tuple[float, float], WheelsetContactModel] = field(default_factory=dict)
-    """The assembled families' profile contact per (axle load, load shift)
+    contacts: dict[tuple[float, float, str], WheelsetContactModel] = field(default_factory=dict)
+    """The assembled families' profile contact per (axle load, load shift, creep law)
     (``solver.curving.assembled``)."""
 
 

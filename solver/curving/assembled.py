@@ -29,13 +29,14 @@ WHOLE_VEHICLE = 0
 +1 and -1)."""
 
 
-def _contact(sweep: Sweep, axle_load: float, shift: float) -> WheelsetContactModel:
-    """The profile contact at these wheel loads, built once per sweep (the contact table's
-    Hertz coefficients take a while)."""
-    key = (axle_load, shift)
+def _contact(sweep: Sweep, axle_load: float, shift: float,
+             creep_law: str) -> WheelsetContactModel:
+    """The profile contact at these wheel loads with the spec's ``wheel_rail.creep_law``,
+    built once per sweep (the contact table's Hertz coefficients take a while)."""
+    key = (axle_load, shift, creep_law)
     if key not in sweep.contacts:
         sweep.contacts[key] = profile_contact(WHEEL_PROFILE, RAIL_PROFILE, axle_load, shift,
-                                              friction=FRICTION)
+                                              friction=FRICTION, creep_law=creep_law)
     return sweep.contacts[key]
 
 
@@ -53,7 +54,7 @@ def analyze(spec: Any, model: VehicleModel, condition: CurveCondition, *,
                                                   "speed"}))
     sweep = Sweep() if sweep is None else sweep
     shift = load_shift(model, track.cant_deficiency, spec.wheelset.contact_half_distance)
-    contact = _contact(sweep, spec.axle_load, shift)
+    contact = _contact(sweep, spec.axle_load, shift, spec.wheel_rail.creep_law)
     extra = ({"carbody.lateral": 2 * condition.carbody_lateral_force}
              if condition.carbody_lateral_force else None)
     state = AssembledCurving(model, contact, track, extra_forces=extra).solve(
