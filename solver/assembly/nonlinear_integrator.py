@@ -17,20 +17,19 @@ from numba import njit
 from solver.assembly import nonlinear_kernel as kernel
 from solver.nonlinear import dense
 from solver.nonlinear.integrator import (
-    ALPHA,
-    EMBEDDED,
     FIRST_STEP,
     GAMMA,
-    GAMMA_OFF,
     HOLD_FACTOR,
     JACOBIAN_STEP,
     MAX_FACTOR,
     MIN_FACTOR,
     MIN_STEP,
     SAFETY,
-    WEIGHTS,
     _error_norm,
     _hermite,
+    combine_stages,
+    stage_coupling,
+    stage_point,
 )
 
 JACOBIAN_REFRESH = 10
@@ -77,28 +76,15 @@ def _solve_stage(lu, order, jac, h, r):
 
 @njit(cache=True)
 def _step(x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheelsets, g, p):
-    """One ROS34PW2 step from (x, f = f(x)); returns (x_{n+1}, error estimate)."""
-    size = x.size
-    k = np.zeros((4, size))
+    """One ROS34PW2 step from (x, f = f(x)); returns (x_{n+1}, error estimate). The stage
+    sums are the wagon integrator's (``solver.nonlinear.integrator``)."""
+    k = np.zeros((4, x.size))
     for i in range(4):
-        if i == 0:
-            stage_f = f
-        else:
-            shifted = x.copy()
-            for j in range(i):
-                shifted += ALPHA[i, j] * k[j]
-            stage_f = kernel.derivatives(shifted, inverse_mass, stiffness, damping,
-                                         wheelsets, g, p)
-        coupling = np.zeros(size)
-        for j in range(i):
-            coupling += GAMMA_OFF[i, j] * k[j]
+        stage_f = f if i == 0 else kernel.derivatives(
+            stage_point(x, k, i), inverse_mass, stiffness, damping, wheelsets, g, p)
+        coupling = stage_coupling(k, i)
         k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling))
-    x_new = x.copy()
-    error = np.zeros(size)
-    for i in range(4):
-        x_new += WEIGHTS[i] * k[i]
-        error += (WEIGHTS[i] - EMBEDDED[i]) * k[i]
-    return x_new, error
+    return combine_stages(x, k)
 
 
 @njit(cache=True)

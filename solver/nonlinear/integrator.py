@@ -183,29 +183,44 @@ def _solve_stage(lu, order, jac, h, r):
 
 
 @njit(cache=True)
-def _rosenbrock_step(x, f, h, jac, lu, order, p, mode):
-    """One ROS34PW2 step from (x, f = f(x)) with the factors of ``_iteration_matrix``;
-    returns (x_{n+1}, error estimate)."""
-    n = x.size
-    k = np.zeros((4, n))
-    for i in range(4):
-        if i == 0:
-            stage_f = f
-        else:
-            shifted = x.copy()
-            for j in range(i):
-                shifted += ALPHA[i, j] * k[j]
-            stage_f = model.derivatives(shifted, p, mode)
-        coupling = np.zeros(n)
-        for j in range(i):
-            coupling += GAMMA_OFF[i, j] * k[j]
-        k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling))
+def stage_point(x, k, i):
+    """x + Σ_{j<i} α_ij k_j: where stage i of ROS34PW2 evaluates the derivatives."""
+    shifted = x.copy()
+    for j in range(i):
+        shifted += ALPHA[i, j] * k[j]
+    return shifted
+
+
+@njit(cache=True)
+def stage_coupling(k, i):
+    """Σ_{j<i} γ_ij k_j: the earlier stages' share of stage i's right-hand side."""
+    coupling = np.zeros(k.shape[1])
+    for j in range(i):
+        coupling += GAMMA_OFF[i, j] * k[j]
+    return coupling
+
+
+@njit(cache=True)
+def combine_stages(x, k):
+    """x_{n+1} = x + Σ b_i k_i and the error estimate Σ (b_i − b̂_i) k_i of ROS34PW2."""
     x_new = x.copy()
-    error = np.zeros(n)
+    error = np.zeros(x.size)
     for i in range(4):
         x_new += WEIGHTS[i] * k[i]
         error += (WEIGHTS[i] - EMBEDDED[i]) * k[i]
     return x_new, error
+
+
+@njit(cache=True)
+def _rosenbrock_step(x, f, h, jac, lu, order, p, mode):
+    """One ROS34PW2 step from (x, f = f(x)) with the factors of ``_iteration_matrix``;
+    returns (x_{n+1}, error estimate)."""
+    k = np.zeros((4, x.size))
+    for i in range(4):
+        stage_f = f if i == 0 else model.derivatives(stage_point(x, k, i), p, mode)
+        coupling = stage_coupling(k, i)
+        k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling))
+    return combine_stages(x, k)
 
 
 @njit(cache=True)

@@ -16,7 +16,6 @@ from pydantic import Field, model_validator
 
 from solver.contact import two_zone
 from solver.contact.two_zone import TwoZoneProfile
-from solver.creep.laws import CreepLawName
 from solver.spec.base import SpecModel
 from solver.spec.geometry import Geometry
 from solver.spec.quantities import (
@@ -34,7 +33,7 @@ from solver.spec.quantities import (
     Stiffness,
     Torque,
 )
-from solver.spec.vehicle import check_creep_law
+from solver.spec.vehicle import CreepLawChoice, check_creep_law
 
 
 class FreightCarbody(SpecModel):
@@ -156,14 +155,11 @@ class FreightWheelRail(SpecModel):
     nominal_normal_load: Force = Field(
         gt=0, description="F_N*, patch normal load at which the creep coefficients apply, N"
     )
-    creep_law: CreepLawName = Field(
+    creep_law: CreepLawChoice = Field(
         default="mit-heuristic",
-        description=("Creep law of the nonlinear wagon model: 'mit-heuristic' (MIT App. G "
-                     "saturation, the default), 'kalker-linear' (unsaturated), 'fastsim' "
-                     "(Kalker 1982) or 'polach' (Polach 1999); FASTSIM and Polach use the "
-                     "contact ellipse recovered from f11, f12, f22 (docs/validation.md, "
-                     "\"Creep law of the curving and nonlinear models\")"),
-    )
+        description="Creep law of the nonlinear wagon model (the choices of every wheel/rail "
+                    "spec's creep_law; docs/validation.md, \"Creep law of the curving and "
+                    "nonlinear models\")")
     creep: FreightCreep
 
     @model_validator(mode="after")

@@ -9,7 +9,7 @@ secondary lateral per side (2 per truck), secondary yaw per truck.
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal, Protocol
+from typing import Annotated, ClassVar, Literal, Protocol
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
@@ -256,6 +256,23 @@ def check_creep_law(law: str, *patches: PatchCoefficients | None) -> None:
 LinearTerms = Literal["mit-app-c", "full"]
 """Which linear wheel/rail terms the stability models carry (``solver.stability.wheelrail``)."""
 
+LinearTermsChoice = Annotated[LinearTerms, Field(
+    description=("Linear wheel/rail terms of the stability models: 'mit-app-c' the MIT "
+                 "report's App. C approximations (constant wheel loads, no roll rate in "
+                 "the lateral creepage, creep coefficients not at the patch load); 'full' adds "
+                 "the roll-rate creepage, the load transfer of the wheelset's roll balance, "
+                 "the patch-load creep coefficients and the contact-point lever of the yaw "
+                 "moment (docs/validation.md, \"Full linear wheel/rail terms\")"))]
+"""The ``linear_terms`` field of every wheel/rail spec (default "mit-app-c" there)."""
+
+CreepLawChoice = Annotated[CreepLawName, Field(
+    description=("Creep law of curving and the nonlinear models: 'mit-heuristic' (MIT App. G "
+                 "saturation, the default), 'kalker-linear' (unsaturated), 'fastsim' "
+                 "(Kalker 1982) or 'polach' (Polach 1999); FASTSIM and Polach use the "
+                 "contact ellipse recovered from f11, f12, f22 (docs/validation.md, "
+                 "\"Creep law of the curving and nonlinear models\")"))]
+"""The ``creep_law`` field of every wheel/rail spec (default "mit-heuristic" there)."""
+
 
 class WheelRail(SpecModel):
     """Wheel/rail interaction: linearised geometry and creep (Table 2.3, App. C.2, G)."""
@@ -288,23 +305,8 @@ class WheelRail(SpecModel):
         description=("Curving: 'table' uses `tread`/`flange` below for every patch (MIT "
                      "Table 2.3); 'hertz' computes each patch's from its Hertz ellipse"),
     )
-    linear_terms: LinearTerms = Field(
-        default="mit-app-c",
-        description=("Linear wheel/rail terms of the stability models: 'mit-app-c' the MIT "
-                     "report's App. C approximations (constant wheel loads, no roll rate in "
-                     "the lateral creepage, creep coefficients not at the patch load); 'full' adds "
-                     "the roll-rate creepage, the load transfer of the wheelset's roll balance, "
-                     "the patch-load creep coefficients and the contact-point lever of the yaw "
-                     "moment (docs/validation.md, \"Full linear wheel/rail terms\")"),
-    )
-    creep_law: CreepLawName = Field(
-        default="mit-heuristic",
-        description=("Creep law of curving and the nonlinear models: 'mit-heuristic' (MIT App. G "
-                     "saturation, the default), 'kalker-linear' (unsaturated), 'fastsim' "
-                     "(Kalker 1982) or 'polach' (Polach 1999); FASTSIM and Polach use the "
-                     "contact ellipse recovered from f11, f12, f22 (docs/validation.md, "
-                     "\"Creep law of the curving and nonlinear models\")"),
-    )
+    linear_terms: LinearTermsChoice = "mit-app-c"
+    creep_law: CreepLawChoice = "mit-heuristic"
     tread: CreepCoefficients = Field(description="Full-Kalker coefficients, tread patch")
     flange: CreepCoefficients = Field(description="Full-Kalker coefficients, flange patch")
     rail_lateral_stiffness: Stiffness | None = Field(

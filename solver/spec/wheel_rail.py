@@ -13,12 +13,12 @@ from typing import Protocol
 
 from pydantic import Field, model_validator
 
-from solver.creep.laws import CreepLawName
 from solver.spec.base import SpecModel
 from solver.spec.quantities import Angle, Dimensionless, Force, Length
 from solver.spec.vehicle import (
     CreepCoefficients,
-    LinearTerms,
+    CreepLawChoice,
+    LinearTermsChoice,
     WheelRail,
     Wheelset,
     check_creep_law,
@@ -48,23 +48,8 @@ class LinearWheelRail(SpecModel):
     nominal_normal_load: Force = Field(
         gt=0, description="Contact-patch normal load at which the coefficients are given, N"
     )
-    linear_terms: LinearTerms = Field(
-        default="mit-app-c",
-        description=("Linear wheel/rail terms of the stability models: 'mit-app-c' the MIT "
-                     "report's App. C approximations (constant wheel loads, no roll rate in "
-                     "the lateral creepage, creep coefficients not at the patch load); 'full' adds "
-                     "the roll-rate creepage, the load transfer of the wheelset's roll balance, "
-                     "the patch-load creep coefficients and the contact-point lever of the yaw "
-                     "moment (docs/validation.md, \"Full linear wheel/rail terms\")"),
-    )
-    creep_law: CreepLawName = Field(
-        default="mit-heuristic",
-        description=("Creep law of the nonlinear models: 'mit-heuristic' (MIT App. G "
-                     "saturation, the default), 'kalker-linear' (unsaturated), 'fastsim' "
-                     "(Kalker 1982) or 'polach' (Polach 1999); FASTSIM and Polach use the "
-                     "contact ellipse recovered from f11, f12, f22 (docs/validation.md, "
-                     "\"Creep law of the curving and nonlinear models\")"),
-    )
+    linear_terms: LinearTermsChoice = "mit-app-c"
+    creep_law: CreepLawChoice = "mit-heuristic"
     tread: CreepCoefficients = Field(description="Full-Kalker coefficients, tread patch")
     wheel_profile: str | None = Field(default=None, description="Wheel profile name or file")
     rail_profile: str | None = Field(default=None, description="Rail profile name or file")
