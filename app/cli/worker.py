@@ -87,12 +87,11 @@ def worker(
 
     A database that cannot be reached is waited for (with backoff, one log line when it
     goes and one when it is back): a worker machine may well start before the database."""
-    import time
-
     from app.queue.worker import Lifetime
 
     logging.basicConfig(level=logging.INFO, format=LOG_FORMAT)
-    claim_until = None if stop_claiming_after is None else time.time() + stop_claiming_after
+    claim_until = (None if stop_claiming_after is None
+                   else process_started_at() + stop_claiming_after)
     settings = settings_for(database_url)
     lifetime = Lifetime(exit_when_idle=exit_when_idle, claim_until=claim_until)
     if executor is Executor.dask:
@@ -104,6 +103,25 @@ def worker(
     from app.queue.supervisor import supervise
 
     supervise(settings, concurrency, worker_tasks(), lifetime=lifetime)
+
+
+def process_started_at() -> float:
+    """Wall-clock time (s since the epoch) at which this process started, so that
+    --stop-claiming-after counts from the command's start and not from the end of its
+    imports (seconds on a loaded node): on Linux, /proc/self/stat's start time (field 22,
+    clock ticks after boot) against the clock since boot (CLOCK_BOOTTIME), to a clock tick.
+    Elsewhere: now."""
+    import os
+    import time
+    from pathlib import Path
+
+    try:
+        fields = Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()
+        since_start = (time.clock_gettime(time.CLOCK_BOOTTIME)
+                       - int(fields[19]) / os.sysconf("SC_CLK_TCK"))
+    except (OSError, ValueError, IndexError, AttributeError):
+        return time.time()
+    return time.time() - since_start
 
 
 def run_dask_bridge(settings: Settings, scheduler: Any, lifetime: Lifetime) -> None:

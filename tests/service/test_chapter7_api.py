@@ -43,18 +43,22 @@ def test_the_nonlinear_critical_speed_of_a_locomotive_runs_as_a_job(live_server)
     assert client.get(listed["plots"][0]["url"]).content.startswith(b"\x89PNG")
 
 
-def test_curving_and_foreign_models_are_refused(live_server):
+def test_curving_of_the_wagon_and_foreign_models_are_refused(live_server):
+    """The locomotives and the freight car curve (the assembled model, issue 26); the Kanoje
+    wagon has no assembly yet, and a 6-axle model on a 4-axle spec is refused by name."""
     client = live_server.client
     problem = _problem(client.post("/analyses/curving", json={
-        "preset": "locomotive-4axle", "degree_of_curve": 5}), 422)
+        "preset": "indian-freight-empty", "degree_of_curve": 5}), 422)
     assert "curving" in problem["errors"][0]["message"]
     problem = _problem(client.post("/analyses/stability", json={
         "preset": "locomotive-4axle", "model": "loco21"}), 422)
     assert problem["errors"][0]["field"].endswith("model")
-    _problem(client.post("/studies", json={
-        "kind": "tradeoff", "base": {"preset": "freight-three-piece"},
+    problem = _problem(client.post("/studies", json={
+        "kind": "tradeoff", "base": {"preset": "indian-freight-empty"},
         "options": {"curving": {"degree_of_curve": 5}},
-        "axes": [{"field": "secondary.warp_stiffness", "values": [1e6]}]}), 422)
+        "axes": [{"field": "primary.longitudinal_stiffness", "values": [1e6]}]}), 422)
+    assert "curving is not available for the Kanoje freight wagon" in problem["errors"][0][
+        "message"]
 
 
 def test_freight_car_study_over_warp_stiffness(live_server):

@@ -80,7 +80,9 @@ def test_stop_claiming_after_finishes_the_running_job_and_claims_nothing_new(dat
     untouched = [j for j in final if j.state == jobs.QUEUED and j.attempt == 0]
     assert done, f"the worker should have run a job before its claiming time ended: {worker.text()}"
     assert len(done) + len(untouched) == 6  # none released, cancelled or left running
-    assert all(j.attempt == 1 and j.started_at < started + stop_after for j in done)
+    assert all(j.attempt == 1 for j in done), [(j.attempt, j.started_at - started) for j in done]
+    assert all(j.started_at < started + stop_after for j in done), \
+        [(j.attempt, j.started_at - started) for j in done]
     assert max(j.finished_at for j in done) > started + stop_after, \
         "the last job should have been running when claiming stopped, and finished"
     assert "claiming time is over" in worker.text()
@@ -120,3 +122,16 @@ def test_postgres_leases_are_on_the_database_clock(postgres_url):
         lease = session.get(Job, claim.job_id).lease_expires_at
     db.dispose()
     assert lease - 30.0 == pytest.approx(clock, abs=2.0)
+
+
+def test_claiming_time_counts_from_the_process_start_not_from_its_imports():
+    """``process_started_at`` is the OS's start time of the process (to a clock tick):
+    a process that sleeps 2 s before asking is told it started at least 2 s ago."""
+    import subprocess
+    import sys
+
+    code = ("import time; time.sleep(2.0); from app.cli.worker import process_started_at; "
+            "print(time.time() - process_started_at())")
+    elapsed = float(subprocess.run([sys.executable, "-c", code], capture_output=True,
+                                   text=True, check=True).stdout)
+    assert 2.0 <= elapsed < 30.0
