@@ -6,12 +6,11 @@ interleaved, so load from other processes on a shared machine hits both alike.""
 
 from __future__ import annotations
 
-import statistics
-import time
 from collections.abc import Callable
 
 import numpy as np
 
+from benchmarks.timing import interleaved_medians
 from solver import presets
 from solver.assembly import mit
 from solver.mechanics.system import LinearSystem
@@ -25,11 +24,12 @@ REPEAT = 40
 
 def run() -> list[dict]:
     spec = presets.load("mit-conventional-new")
-    hand, assembled = _interleaved(
+    hand, assembled = interleaved_medians(
         [lambda: _analysis(lambda: truck6.model(spec)),
-         lambda: _analysis(lambda: mit.truck6(spec).linear_system())])
-    build_hand, build_assembled = _interleaved(
-        [lambda: truck6.model(spec), lambda: mit.truck6(spec).linear_system()])
+         lambda: _analysis(lambda: mit.truck6(spec).linear_system())], REPEAT, warmup=3)
+    build_hand, build_assembled = interleaved_medians(
+        [lambda: truck6.model(spec), lambda: mit.truck6(spec).linear_system()], REPEAT,
+        warmup=3)
     return [
         {"case": "6-DOF linear analysis, hand-derived truck6", "median_s": hand,
          "target_s": None},
@@ -51,17 +51,3 @@ def _analysis(build: Callable[[], LinearSystem], grid: SpeedGrid = SpeedGrid()) 
     modes(system, speed)
     track(system, grid.speeds(), values, vectors, "truck6", tuple(
         c.speed for c in result.crossings if c.direction == "destabilizing"))
-
-
-def _interleaved(funcs: list[Callable[[], object]], warmup: int = 3) -> list[float]:
-    """Median wall-clock time of each function, s, calling them in turn ``REPEAT`` times."""
-    for func in funcs:
-        for _ in range(warmup):
-            func()
-    samples: list[list[float]] = [[] for _ in funcs]
-    for _ in range(REPEAT):
-        for func, times in zip(funcs, samples):
-            start = time.perf_counter()
-            func()
-            times.append(time.perf_counter() - start)
-    return [statistics.median(times) for times in samples]

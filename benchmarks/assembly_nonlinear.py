@@ -9,10 +9,7 @@ coordinates, 42 states, as many as the wagon."""
 
 from __future__ import annotations
 
-import statistics
-import time
-from collections.abc import Callable
-
+from benchmarks.timing import interleaved_medians
 from solver import presets
 from solver.assembly.nonlinear import NonlinearContact, NonlinearVehicle, simulate
 from solver.assembly.nonlinear_critical_speed import hunting_disturbance
@@ -49,7 +46,7 @@ def run() -> list[dict]:
              lambda v=locomotive, speed=above, start=loco_start: simulate(
                  v, speed, DURATION, initial_state=start)))
         for label, wagon_speed, loco_speed, wagon_run, loco_run in pairs:
-            wagon_s, loco_s = _interleaved([wagon_run, loco_run])
+            wagon_s, loco_s = interleaved_medians([wagon_run, loco_run], REPEAT)
             rows += [
                 {"case": f"10 s wagon run, {label} ({wagon_speed:.1f} m/s)",
                  "median_s": wagon_s, "target_s": None},
@@ -57,17 +54,3 @@ def run() -> list[dict]:
                  "median_s": loco_s, "target_s": 2 * wagon_s, "ratio_to_wagon": loco_s / wagon_s},
             ]
     return rows
-
-
-def _interleaved(funcs: list[Callable[[], object]], warmup: int = 1) -> list[float]:
-    """Median wall-clock time of each function, s, calling them in turn ``REPEAT`` times."""
-    for func in funcs:
-        for _ in range(warmup):
-            func()
-    samples: list[list[float]] = [[] for _ in funcs]
-    for _ in range(REPEAT):
-        for func, times in zip(funcs, samples):
-            start = time.perf_counter()
-            func()
-            times.append(time.perf_counter() - start)
-    return [statistics.median(times) for times in samples]

@@ -26,6 +26,22 @@ def median_seconds(func: Callable[[], object], repeat: int = 20, warmup: int = 2
     return statistics.median(samples)
 
 
+def interleaved_medians(funcs: list[Callable[[], object]], repeat: int,
+                       warmup: int = 1) -> list[float]:
+    """Median wall-clock time of each function, s, calling them in turn ``repeat`` times, so
+    that load from other processes hits every one alike (for ratios measured in one run)."""
+    for func in funcs:
+        for _ in range(warmup):
+            func()
+    samples: list[list[float]] = [[] for _ in funcs]
+    for _ in range(repeat):
+        for func, times in zip(funcs, samples):
+            start = time.perf_counter()
+            func()
+            times.append(time.perf_counter() - start)
+    return [statistics.median(times) for times in samples]
+
+
 def machine() -> dict[str, str]:
     """CPU model, core count, Python version and today's date (UTC)."""
     cpu = platform.processor() or "unknown"
