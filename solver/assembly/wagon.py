@@ -26,10 +26,20 @@ operating point at centred running: the wheelsets on the centreline, the rails a
 static deflection under the tread forces (``solver.nonlinear.simulation.centred_state``).
 The operating point is not force-free at the patch (the spin creepage ∓sin δ_T/r0 of the
 conical tread loads each patch laterally, and the creep law's slope there is not Kalker's),
-so the contact blocks are its Jacobian at that point, by central differences of the compiled
-law with the step of the nonlinear model's own linearisation
-(``solver.nonlinear.linearization.JACOBIAN_STEP``), at each speed. Over (y_W, ψ_W, ẏ_W, ψ̇_W,
-y_RL, y_RR) they give (F_Y, M_Z) on the wheelset and the lateral forces on its rails.
+so the contact blocks are the law's exact Jacobian at that point, at each speed: the
+complex-step derivative of the compiled law (``solver.nonlinear.contact.tread_jacobian``,
+``solver.complex_step``) with the normal loads at their fixed point, exact to round-off
+(docs/validation.md: 1e-9 of each row against Richardson-extrapolated central differences,
+where the nonlinear model's own linearisation, central differences with
+``solver.nonlinear.linearization.JACOBIAN_STEP``, carries ~1e-7). It differentiates, in one
+pass, what the law computes: the creepages ξx = (V − Rθ̇ ∓ aψ̇)/V, ξy = [ẏ_W +
+R(φ̇ − θ̇ψ)]/[V cos(δ ± φ)], ξsp with the two-zone tread's slopes ∂R/∂y = ±λ,
+∂φ/∂y = λ/a (Kanoje et al. Sections 2, 3.1), the creep law at the patch load (in its linear
+range ∂F/∂ξ are Kalker's coefficients, C-8..C-10 with G-10's load scaling; beyond it the
+law's own slope), the normal loads of the vertical and roll balance (Section 3.2) and the
+gravitational stiffness of the inclined normal loads, −Σ ±F_N sin(δ ± φ). Over (y_W, ψ_W,
+ẏ_W, ψ̇_W, y_RL, y_RR) they give (F_Y, M_Z) on the wheelset and the lateral forces on its
+rails.
 
 Linear model: M q'' + C(V) q' + K q = 0 over the 17 coordinates and the 8 rails, M zero on
 the rails; with C_R > 0 the rails are first-order states, ṙ = -C_rr⁻¹(K_rq q + K_rr r +
@@ -66,8 +76,7 @@ from solver.mechanics.assembly import WheelsetForceBlocks
 from solver.mechanics.system import FirstOrderSystem
 from solver.nonlinear import parameters as P
 from solver.nonlinear import states as S
-from solver.nonlinear.contact import wheelset_contact
-from solver.nonlinear.linearization import JACOBIAN_STEP
+from solver.nonlinear.contact import tread_jacobian, wheelset_contact
 from solver.nonlinear.simulation import centred_state
 from solver.spec.freight import FreightWagonSpec
 
@@ -78,8 +87,6 @@ Array = NDArray[np.float64]
 RAILS = tuple(f"rail{i}.{side}" for i in range(1, 5) for side in ("left", "right"))
 """The rail bodies, in the state order of ``solver.nonlinear.states`` (left, right per
 wheelset)."""
-CONTACT_OUTPUTS = 4
-"""F_Y and M_Z on the wheelset, lateral force on its left and right rail."""
 POSITIONS, RATES = [0, 1, 4, 5], [2, 3]
 """Columns of the contact Jacobian: y_W, ψ_W, y_RL, y_RR (positions) and ẏ_W, ψ̇_W."""
 SPLIT_SPEEDS = (10.0, 40.0)
@@ -120,28 +127,20 @@ class WagonModel:
 
     def contact_jacobian(self, speed: float) -> Array:
         """∂(F_Y, M_Z, F_RL, F_RR)/∂(y_W, ψ_W, ẏ_W, ψ̇_W, y_RL, y_RR) of each wheelset at
-        its operating point (module docstring), shape (4, 4, 6)."""
+        its operating point in tread contact (module docstring: exact, by complex step),
+        shape (4, 4, 6)."""
         p = self._parameters.copy()
         p[P.SPEED] = speed
         rails = self._operating_rails(p)
-        step = JACOBIAN_STEP
-        jacobian = np.empty((S.N_WHEELSETS, CONTACT_OUTPUTS, 6))
-        for i in range(S.N_WHEELSETS):
-            base = np.array([0.0, 0.0, 0.0, 0.0, rails[2 * i], rails[2 * i + 1]])
-            for column in range(6):
-                probe = base.copy()
-                probe[column] = base[column] + step
-                forward = _tread_contact(probe, p)
-                probe[column] = base[column] - step
-                backward = _tread_contact(probe, p)
-                jacobian[i, :, column] = (forward - backward) / (2.0 * step)
-        return jacobian
+        return np.array([tread_jacobian(np.array([0.0, 0.0, 0.0, 0.0, rails[2 * i],
+                                                  rails[2 * i + 1]]), 0, 0, p)
+                         for i in range(S.N_WHEELSETS)])
 
     def held_rail_blocks(self) -> WheelsetForceBlocks:
         """The contact's (F_Y, M_Z) over (y_W, ψ_W) with the rails held at their static
         deflection, split as the linear models do: K, and C(V) = C_creep/V + V·C_gyro
         solved from the Jacobian at :data:`SPLIT_SPEEDS` (the creepages scale with 1/V, the
-        spin's roll moment with V: the split is exact, up to the differences' round-off)."""
+        spin's roll moment with V: the split is exact, to round-off)."""
         low, high = SPLIT_SPEEDS
         jacobians = [self.contact_jacobian(v)[0][:2] for v in SPLIT_SPEEDS]
         rates = [-jacobian[:, RATES] for jacobian in jacobians]
@@ -206,14 +205,6 @@ class WagonModel:
     def linear_model(self) -> FirstOrderSystem:
         """``wagon42``: A(V) for the stability scan, the mode shapes and their names."""
         return FirstOrderSystem(self.dofs, self.state_matrix, self.coordinate_mass)
-
-
-def _tread_contact(state: Array, p: Array) -> Array:
-    """(F_Y, M_Z, F_RL, F_RR) of ``wheelset_contact`` in tread contact at (y_W, ψ_W, ẏ_W,
-    ψ̇_W, y_RL, y_RR) = ``state``."""
-    y, psi, ydot, psidot, left, right = (float(value) for value in state)
-    return np.array(wheelset_contact(y, psi, ydot, psidot, left, right, 0, 0, p)
-                    [:CONTACT_OUTPUTS])
 
 
 def _running_gear(spec: FreightWagonSpec

@@ -41,6 +41,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from solver.complex_step import real_abs
 from solver.creep import fastsim, heuristic, polach
 from solver.creep.kalker import kalker_coefficient
 
@@ -96,8 +97,9 @@ def semi_axes(f11, f12, f22):  # type: ignore[no-untyped-def]  # numba kernel: n
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
 def _sized(f11, f12, root_ratio, size_factor):  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
-    """(a, b) m from the shape of :func:`ellipse_shape`: (ab)^{1/2} = |f12|/f11 · C22/C23."""
-    root_area = abs(f12) / f11 * size_factor
+    """(a, b) m from the shape of :func:`ellipse_shape`: (ab)^{1/2} = |f12|/f11 · C22/C23
+    (|f12| by ``real_abs``: the coefficients may carry a complex step)."""
+    root_area = real_abs(f12) / f11 * size_factor
     return root_area * root_ratio, root_area / root_ratio
 
 
@@ -141,7 +143,7 @@ def _patch_creep(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction, law, str
                  elements, root_ratio, size_factor, k_spin):
     if law == 0:
         return heuristic.creep_forces(xi_x, xi_y, xi_sp, load, f11, f12, f22, f33, friction)
-    if load <= 0.0:
+    if load.real <= 0.0:
         return 0.0, 0.0, 0.0
     if law == 1:
         return -f33 * xi_x, -f11 * xi_y - f12 * xi_sp, f12 * xi_y - f22 * xi_sp

@@ -30,8 +30,6 @@ wheel, signs as ``solver.creep.kalker`` (F_x = -G ab C11 ξ in the linear limit)
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
@@ -53,11 +51,12 @@ ASPECT_RANGE = (0.1, 10.0)
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
 @njit(cache=True)
 def _pressure_shape(x, y, a, b, bound):  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
-    """1 - x²/a² - y²/b² (parabolic) or its square root (elliptic), 0 outside the patch."""
+    """1 - x²/a² - y²/b² (parabolic) or its square root (elliptic), 0 outside the patch
+    (decided on the real part: complex arguments, a complex step, are accepted)."""
     s = 1.0 - (x / a) ** 2 - (y / b) ** 2
-    if s <= 0.0:
-        return 0.0
-    return s if bound == PARABOLIC else math.sqrt(s)
+    if s.real <= 0.0:
+        return s - s  # zero, of the type of s
+    return s if bound == PARABOLIC else np.sqrt(s)
 
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
@@ -65,14 +64,16 @@ def _pressure_shape(x, y, a, b, bound):  # type: ignore[no-untyped-def]  # numba
 def patch_forces(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips, elements,  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
                  bound):
     """(F_x N, F_y N, M_z N·m) of one patch by FASTSIM (module docstring): creepages ξ, η (-),
-    φ (1/m), N (N), semi-axes a, b (m), μ, flexibilities L1, L2, L3 (m/Pa), grid and bound."""
-    if normal_force <= 0.0 or a <= 0.0 or b <= 0.0:
+    φ (1/m), N (N), semi-axes a, b (m), μ, flexibilities L1, L2, L3 (m/Pa), grid and bound.
+    Every branch (in the patch, sliding) is decided on real parts, so that the march also
+    runs in complex arithmetic (a complex step: the derivative of the branch taken)."""
+    if normal_force.real <= 0.0 or a.real <= 0.0 or b.real <= 0.0:
         return 0.0, 0.0, 0.0
     dy = 2.0 * b / strips
     total = 0.0
     for j in range(strips):
         y = -b + (j + 0.5) * dy
-        half = a * math.sqrt(1.0 - (y / b) ** 2)
+        half = a * np.sqrt(1.0 - (y / b) ** 2)
         dx = 2.0 * half / elements
         for i in range(elements):
             total += _pressure_shape(half - (i + 0.5) * dx, y, a, b, bound) * dx * dy
@@ -80,7 +81,7 @@ def patch_forces(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips,
     fx = fy = mz = 0.0
     for j in range(strips):
         y = -b + (j + 0.5) * dy
-        half = a * math.sqrt(1.0 - (y / b) ** 2)
+        half = a * np.sqrt(1.0 - (y / b) ** 2)
         dx = 2.0 * half / elements
         px = py = 0.0
         step, x_previous = 0.5 * dx, half
@@ -90,8 +91,8 @@ def patch_forces(xi, eta, phi, normal_force, a, b, friction, l1, l2, l3, strips,
             px -= step * (xi / l1 - phi * y / l3)
             py -= step * (eta / l2 + phi * mid / l3)
             limit = scale * _pressure_shape(x, y, a, b, bound)
-            size = math.sqrt(px * px + py * py)
-            if size > limit:
+            size = np.sqrt(px * px + py * py)
+            if size.real > limit.real:
                 px *= limit / size
                 py *= limit / size
             fx += px * dx * dy

@@ -17,9 +17,11 @@ def saturation(beta: float) -> float:
     """ε(β) of eq. (G-11) for one patch, β = F'_r/(μN) the normalised unsaturated resultant.
 
     ε = 1 - β/3 + β²/27 for β < 3 and ε = 1/β for β ≥ 3 (dimensionless), so that
-    ε·β = β - β²/3 + β³/27 rises smoothly to 1 at β = 3 with zero slope.
+    ε·β = β - β²/3 + β³/27 rises smoothly to 1 at β = 3 with zero slope. The branch is taken
+    on Re β, so that the law also evaluates in complex arithmetic (the complex-step
+    derivative of ``solver.nonlinear.contact``).
     """
-    if beta < 3.0:
+    if beta.real < 3.0:
         return 1.0 - beta / 3.0 + beta * beta / 27.0
     return 1.0 / beta
 
@@ -61,11 +63,12 @@ def creep_forces(xi_x: float, xi_y: float, xi_sp: float, normal_load: float, f11
     Creepages ξx, ξy (-) and ξsp (1/m); coefficients at the patch load (N, N·m, N·m², N);
     returns (F_x N, F_y N, M_z N·m): Kalker's linear values scaled by ε(β), β = F'_r/(μN).
     A patch without load transmits nothing. This is the reference implementation of the
-    creep-law interface of :mod:`solver.creep`.
+    creep-law interface of :mod:`solver.creep`. Complex arguments (a complex step) are
+    accepted: the branches look at real parts only.
     """
     fx, fy, mz = -f33 * xi_x, -f11 * xi_y - f12 * xi_sp, f12 * xi_y - f22 * xi_sp
     limit = friction * normal_load
-    if limit <= 0.0:
+    if limit.real <= 0.0:
         return 0.0, 0.0, 0.0
     eps = saturation(np.sqrt(fx * fx + fy * fy) / limit)
     return eps * fx, eps * fy, eps * mz

@@ -33,6 +33,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
+from solver.complex_step import real_abs
 from solver.creep.fastsim import ASPECT_RANGE
 from solver.creep.kalker import coefficient, coefficient_table
 from solver.creep.patches import flat_patches
@@ -76,25 +77,29 @@ def patch_forces(xi, eta, phi, normal_force, a, b, friction, f11, f12, f33, spee
 def shaped_patch_forces(xi, eta, phi, normal_force, a, friction, f11, f12, f33, speed, k_a,  # type: ignore[no-untyped-def]  # numba kernel: numba infers its types at compile time
                         k_s, friction_ratio, friction_decay, k_spin):
     """:func:`patch_forces` with the patch's :func:`spin_factor` given (a consumer whose
-    patches keep their shape computes it once)."""
+    patches keep their shape computes it once). Branches on real parts and ``real_abs``
+    for |·|, so that the law also evaluates in complex arithmetic (a complex step)."""
     s_c_eta = eta + phi * a
-    eta_c = s_c_eta if abs(s_c_eta) > abs(eta) else eta
-    s_c = math.sqrt(xi * xi + eta_c * eta_c)
-    if normal_force <= 0.0 or s_c <= 0.0:
+    eta_c = s_c_eta if abs(s_c_eta.real) > abs(eta.real) else eta
+    s_c = np.sqrt(xi * xi + eta_c * eta_c)
+    if normal_force.real <= 0.0 or s_c.real <= 0.0:
         return 0.0, 0.0
     mu = friction
     if friction_decay > 0.0:  # Polach 2005's falling friction (skipped: e^0 = 1)
-        w = abs(speed * s_c)
-        mu *= (1.0 - friction_ratio) * math.exp(-friction_decay * w) + friction_ratio
-    s = math.sqrt(xi * xi + eta * eta)
-    stiffness = math.sqrt((f33 * xi) ** 2 + (f11 * eta) ** 2) / s if s > 0.0 else f11
+        w = real_abs(speed * s_c)
+        mu *= (1.0 - friction_ratio) * np.exp(-friction_decay * w) + friction_ratio
+    s = np.sqrt(xi * xi + eta * eta)
+    stiffness = np.sqrt((f33 * xi) ** 2 + (f11 * eta) ** 2) / s if s.real > 0.0 else f11
     eps = math.pi * stiffness * s_c / (4.0 * normal_force * mu)
     force = 2.0 * normal_force * mu / math.pi * (k_a * eps / (1.0 + (k_a * eps) ** 2)
-                                                  + math.atan(k_s * eps))
+                                                  + np.arctan(k_s * eps))
     eps_m = 8.0 / 3.0 * (f12 / a) * s_c / (k_spin * normal_force * mu)
     delta = (eps_m ** 2 - 1.0) / (eps_m ** 2 + 1.0)
-    k_m = (abs(eps_m) * (delta ** 3 / 3.0 - delta ** 2 / 2.0 + 1.0 / 6.0)
-           - math.sqrt((1.0 - delta ** 2) ** 3) / 3.0)
+    # δ³ and (1 - δ²)^{3/2} as products: numba's complex power of a negative base (δ < 0)
+    # goes through exp(n log δ), whose imaginary round-off would swamp a complex step
+    root = np.sqrt(1.0 - delta ** 2)
+    k_m = (real_abs(eps_m) * (delta ** 2 * delta / 3.0 - delta ** 2 / 2.0 + 1.0 / 6.0)
+           - root * root * root / 3.0)
     spin_force = -9.0 / 16.0 * a * normal_force * mu * k_m * k_spin * phi / s_c
     return -force * xi / s_c, -force * eta / s_c - spin_force
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from solver.complex_step import STEP, positive_part
 from solver.creep.compiled import shaped_patch_creep
 from solver.nonlinear import dense
 from solver.nonlinear import parameters as P
@@ -34,12 +35,13 @@ SIDE, RADIUS, COS, SIN, FLANGE, CX, CY, CZ, MY, MZ, NORMAL, RHS = range(12)
 
 
 @njit(cache=True)
-def _patches(y, rail_left, rail_right, flange_left, flange_right, phi, p):
+def _patches(y, rail_left, rail_right, flange_left, flange_right, phi, p, like):
     """Work array (12 × patches) with side (+1 left, −1 right), radius, cos and sin of δ ± φ
-    and the flange flag of each patch: left tread, [left flange], right tread, [right flange]."""
+    and the flange flag of each patch: left tread, [left flange], right tread, [right flange];
+    of the type of the number ``like`` (float, or complex for a complex step)."""
     r0, lam = p[P.ROLLING_RADIUS], p[P.CONICITY]
     n = 2 + flange_left + flange_right
-    w = np.zeros((12, n))
+    w = np.zeros((12, n), dtype=np.asarray(like).dtype)
     k = 0
     for sign, tread_radius, flanging in ((1.0, r0 + lam * (y - rail_left), flange_left),
                                          (-1.0, r0 + lam * (rail_right - y), flange_right)):
@@ -64,7 +66,7 @@ def _balance_matrix(w, flange_left, flange_right, p):
     """
     a = p[P.CONTACT_HALF_DISTANCE]
     n = w.shape[1]
-    matrix = np.zeros((n, n))
+    matrix = np.zeros((n, n), dtype=w.dtype)
     for k in range(n):
         matrix[0, k] = w[COS, k]
         matrix[1, k] = w[SIDE, k] * (a * w[COS, k] - w[RADIUS, k] * w[SIN, k])
@@ -136,7 +138,7 @@ def _creep(w, slip, phi, phidot, psi, psidot, p):
     omega = speed / p[P.ROLLING_RADIUS]
     for k in range(w.shape[1]):
         side, radius, c, s = w[SIDE, k], w[RADIUS, k], w[COS, k], w[SIN, k]
-        load = max(w[NORMAL, k], 0.0)
+        load = positive_part(w[NORMAL, k])
         f11, f12, f22, f33 = load_scaled_coefficients(load, p)
         xi_x = (speed - radius * omega - side * a * psidot) / speed
         xi_y = (slip + radius * (phidot - omega * psi)) / (speed * c)
@@ -167,7 +169,8 @@ def _solve_loads(w, inverse):
 
 
 @njit(cache=True)
-def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, flange_right, p):
+def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, flange_right, p,
+                     load_tolerance=LOAD_TOLERANCE):
     """Wheel/rail forces on one wheelset (Sections 3.1-3.8).
 
     Arguments: wheelset lateral y (m), yaw ψ (rad), their rates, the lateral displacements of
@@ -177,13 +180,22 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
     Wheelset roll φ = (R_L − R_R)/2a with R = r_0 + λ·(net excursion) and φ̇ = λ ẏ_W/a
     (Section 2). The creepages are taken relative to the undeflected rail (ẏ_R left out), in
     both contact modes, so that the forces are continuous when a flange unloads; a flanging
-    rail moves with the wheelset and reacts −(C_R ẏ_W + K_R y_R).
+    rail moves with the wheelset and reacts −(C_R ẏ_W + K_R y_R). The loads are iterated
+    until they change by less than ``load_tolerance`` (N; 0 runs all
+    :data:`LOAD_ITERATIONS` passes, the fixed point to round-off).
+
+    Complex arguments are accepted (every branch looks at real parts, ``max(F_N, 0)`` is
+    ``solver.complex_step.positive_part``): with all six states complex, one of them
+    carrying i·h, the imaginary parts of the outputs over h are their derivatives in it,
+    exact to round-off (``solver.complex_step``; the wagon's linearisation,
+    :func:`tread_jacobian`).
     """
     a = p[P.CONTACT_HALF_DISTANCE]
     lam = p[P.CONICITY]
     phi = lam * (2.0 * y - rail_left - rail_right) / (2.0 * a)
     phidot = lam * ydot / a
-    w = _patches(y, rail_left, rail_right, flange_left, flange_right, phi, p)
+    w = _patches(y, rail_left, rail_right, flange_left, flange_right, phi, p,
+                 y + psi + ydot + psidot + rail_left + rail_right)
     reaction_left = -(p[P.RAIL_DAMPING] * ydot + p[P.RAIL_STIFFNESS] * rail_left)
     reaction_right = -(p[P.RAIL_DAMPING] * ydot + p[P.RAIL_STIFFNESS] * rail_right)
     inverse = dense.inverse(_balance_matrix(w, flange_left, flange_right, p))
@@ -193,23 +205,43 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
         _creep(w, ydot, phi, phidot, psi, psidot, p)
         _balance_rhs(w, psi, psidot, flange_left, flange_right, reaction_left, reaction_right,
                      p)
-        if _solve_loads(w, inverse) < LOAD_TOLERANCE:
+        if _solve_loads(w, inverse) < load_tolerance:
             break
     force, moment = 0.0, -p[P.SPIN_INERTIA] * p[P.SPEED] / p[P.ROLLING_RADIUS] * phidot
-    rail_force = np.zeros(2)
-    flange_load = np.zeros(2)
-    tread_load = np.zeros(2)
+    rail_force = np.zeros(2, dtype=w.dtype)
+    flange_load = np.zeros(2, dtype=w.dtype)
+    tread_load = np.zeros(2, dtype=w.dtype)
     for k in range(w.shape[1]):
         side, radius, c, s = w[SIDE, k], w[RADIUS, k], w[COS, k], w[SIN, k]
         lateral = w[CY, k] - side * w[NORMAL, k] * s
         force += lateral
         moment += (-side * a * w[CX, k] - psi * side * (a - radius * s / c) * lateral
                    + w[MZ, k] - phi * w[MY, k])
-        wheel = 0 if side > 0.0 else 1
+        wheel = 0 if side.real > 0.0 else 1
         rail_force[wheel] -= lateral
-        if w[FLANGE, k]:
+        if w[FLANGE, k].real:
             flange_load[wheel] += w[NORMAL, k]
         else:
             tread_load[wheel] += w[NORMAL, k]
     return (force, moment, rail_force[0], rail_force[1], flange_load[0], flange_load[1],
             tread_load[0], tread_load[1])
+
+
+@njit(cache=True)
+def tread_jacobian(state, flange_left, flange_right, p):
+    """∂(F_Y, M_Z, F_RL, F_RR)/∂(y_W, ψ_W, ẏ_W, ψ̇_W, y_RL, y_RR) of :func:`wheelset_contact`
+    at ``state`` (those six, SI) in the given contact modes, 4 × 6, by complex step
+    (``solver.complex_step``): column j is Im F(x + i h e_j)/h with the normal loads
+    iterated to their fixed point (``load_tolerance`` 0), so that it is the derivative of
+    the converged law, creepages, creep law, geometry and load balance together, exact to
+    round-off. In the creep law's linear range the derivatives of the patch forces in the
+    creepages are Kalker's coefficients at the patch load (MIT report C-8..C-10, G-10)."""
+    jacobian = np.empty((4, 6))
+    for column in range(6):
+        z = state.astype(np.complex128)
+        z[column] += 1j * STEP
+        out = wheelset_contact(z[0], z[1], z[2], z[3], z[4], z[5], flange_left, flange_right,
+                               p, 0.0)
+        for row in range(4):
+            jacobian[row, column] = out[row].imag / STEP
+    return jacobian

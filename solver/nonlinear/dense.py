@@ -50,13 +50,14 @@ def lu_solve(lu: np.ndarray, order: np.ndarray, b: np.ndarray, x: np.ndarray) ->
 
 @njit(cache=True)
 def inverse(a: np.ndarray) -> np.ndarray:
-    """A⁻¹ from ``lu_factor`` (for a small matrix applied to many right-hand sides)."""
+    """A⁻¹ from ``lu_factor`` (for a small matrix applied to many right-hand sides), of the
+    dtype of ``a`` (complex for a complex step: the pivots are chosen by modulus)."""
     n = a.shape[0]
     lu = a.copy()
     order = lu_factor(lu)
-    result = np.empty((n, n))
-    unit = np.zeros(n)
-    column = np.empty(n)
+    result = np.empty_like(lu)
+    unit = np.zeros_like(lu[0])
+    column = np.empty_like(lu[0])
     for k in range(n):
         unit[k] = 1.0
         lu_solve(lu, order, unit, column)

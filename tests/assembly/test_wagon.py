@@ -20,11 +20,13 @@ PRESET = "indian-freight-empty"
 N = S.N_COORDINATES
 BODY_ROWS, RAIL_ROWS = slice(N, 2 * N), slice(2 * N, S.N_STATES)
 SPEEDS = (10.0, 44.0, 90.0)
-RAIL_ROUND_OFF = 1e-11
-"""Relative bound on the rails' rows: the reference differences -K_R·y_R/C_R about the
-rails' static deflection y_R ≈ 3e-5 m with a 1e-9 m step, a round-off of ε·K_R·y_R/(2h)
-≈ 2.5e-4 N/m against K_R = 1.5e8 N/m (1.5e-12 measured); the assembly's rail spring is
-exact."""
+REFERENCE_ROUND_OFF = 3e-8
+"""Relative bound (in norm) on the difference of the equations: the reference's central
+differences with a 1e-9 step carry up to 4e-7 of a row's largest entry in single contact
+entries (the yaw moment's left and right terms cancel) against the assembly's exact
+complex-step Jacobian; measured ≤ 8.8e-9 on the bodies' rows and ≤ 8.8e-10 on the rails'
+over the preset, its variants and the 24 random specs (tests/assembly/test_wagon_jacobian.py
+checks the exact Jacobian itself)."""
 
 
 def wagon_random_specs(seed: int = 42) -> list:
@@ -54,13 +56,14 @@ def _assert_same_equations(spec) -> None:
     for speed in SPEEDS:
         ours = _forces(spec, assembled.state_matrix(speed))
         theirs = _forces(spec, reference.state_matrix(speed))
-        for block, bound in zip(range(2), (1e-12, RAIL_ROUND_OFF)):
+        for block in range(2):
             error = np.linalg.norm(ours[block] - theirs[block]) / np.linalg.norm(theirs[block])
-            assert error < bound, (speed, block, error)
+            assert error < REFERENCE_ROUND_OFF, (speed, block, error)
 
 
 def test_preset_has_the_hand_derived_equations():
-    """M, C, K of the bodies to 1e-12 (2e-16 measured) and of the rails to round-off."""
+    """M, C, K of the bodies and the rails' rows to the reference's round-off (3.9e-9 and
+    2e-10 measured)."""
     _assert_same_equations(presets.load(PRESET))
 
 
@@ -143,14 +146,15 @@ def test_the_carbody_has_no_roll_weight_and_the_rails_no_mass():
 
 def test_held_rail_blocks_split_the_contact_by_speed():
     """K, C_creep/V + V·C_gyro of the curving model's contacts are the wagon's contact
-    Jacobian (rails held) at a third speed, to the differences' round-off."""
+    Jacobian (rails held) at a third speed, to round-off (1.8e-14 measured: the split is
+    exact and the Jacobian has no difference error)."""
     model = wagon(presets.load(PRESET))
     blocks = model.held_rail_blocks()
     speed = 25.0
     jacobian = model.contact_jacobian(speed)[0][:2]
     rates = blocks.damping_creep / speed + speed * blocks.damping_gyro
-    assert np.abs(rates + jacobian[:, [2, 3]]).max() < 1e-6 * np.abs(rates).max()
-    assert np.abs(blocks.stiffness + jacobian[:, [0, 1]]).max() < 1e-6 * np.abs(
+    assert np.abs(rates + jacobian[:, [2, 3]]).max() < 1e-12 * np.abs(rates).max()
+    assert np.abs(blocks.stiffness + jacobian[:, [0, 1]]).max() < 1e-12 * np.abs(
         blocks.stiffness).max()
     assert np.abs(blocks.damping_gyro).max() > 0
 
