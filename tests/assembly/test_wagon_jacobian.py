@@ -25,9 +25,8 @@ STEP = 1e-7
 largest entry here. A step of 1e-6 crosses a FASTSIM element's adhesion/slip change off
 centre (6e-4), one of 1e-8 is round-off-bound (2e-8)."""
 AGREEMENT = 1e-8
-"""Bound on |exact − extrapolated| over each row's largest entry (measured ≤ 5.8e-9, Polach
-at the centred point, whose direction-dependent stiffness |(f33 ξ, f11 η)|/|(ξ, η)| varies
-on the scale of the operating point's ξx ≈ 1e-5)."""
+"""Bound on |exact − extrapolated| over each row's largest entry (measured ≤ 5.9e-9, at
+the centred point at 90 m/s; ≤ 3.4e-9 off centre, ≤ 1.3e-10 in two-point contact)."""
 CROSSING_TOLERANCE = 1e-10
 """m/s: the crossings of the assembled and reference models are refined this far."""
 
