@@ -181,8 +181,9 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
     (Section 2). The creepages are taken relative to the undeflected rail (ẏ_R left out), in
     both contact modes, so that the forces are continuous when a flange unloads; a flanging
     rail moves with the wheelset and reacts −(C_R ẏ_W + K_R y_R). The loads are iterated
-    until they change by less than ``load_tolerance`` (N; 0 runs all
-    :data:`LOAD_ITERATIONS` passes, the fixed point to round-off).
+    until no load changes by more than ``load_tolerance`` (N; at most
+    :data:`LOAD_ITERATIONS` passes). With 0 the iteration stops when a pass leaves every
+    load exactly as it was, real and imaginary parts: the fixed point to round-off.
 
     Complex arguments are accepted (every branch looks at real parts, ``max(F_N, 0)`` is
     ``solver.complex_step.positive_part``): with all six states complex, one of them
@@ -205,7 +206,7 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
         _creep(w, ydot, phi, phidot, psi, psidot, p)
         _balance_rhs(w, psi, psidot, flange_left, flange_right, reaction_left, reaction_right,
                      p)
-        if _solve_loads(w, inverse) < load_tolerance:
+        if _solve_loads(w, inverse) <= load_tolerance:
             break
     force, moment = 0.0, -p[P.SPIN_INERTIA] * p[P.SPEED] / p[P.ROLLING_RADIUS] * phidot
     rail_force = np.zeros(2, dtype=w.dtype)
@@ -232,8 +233,11 @@ def tread_jacobian(state, flange_left, flange_right, p):
     """∂(F_Y, M_Z, F_RL, F_RR)/∂(y_W, ψ_W, ẏ_W, ψ̇_W, y_RL, y_RR) of :func:`wheelset_contact`
     at ``state`` (those six, SI) in the given contact modes, 4 × 6, by complex step
     (``solver.complex_step``): column j is Im F(x + i h e_j)/h with the normal loads
-    iterated to their fixed point (``load_tolerance`` 0), so that it is the derivative of
-    the converged law, creepages, creep law, geometry and load balance together, exact to
+    iterated to their fixed point (``load_tolerance`` 0: until a pass changes neither part
+    of any load; a tolerance on the value alone can stop before the derivative has
+    converged, at :data:`LOAD_TOLERANCE` by up to 5 % of a row with f12 = 0, where the
+    creep forces leave the loads' values unchanged), so that it is the derivative of the
+    converged law, creepages, creep law, geometry and load balance together, exact to
     round-off. In the creep law's linear range the derivatives of the patch forces in the
     creepages are Kalker's coefficients at the patch load (MIT report C-8..C-10, G-10)."""
     jacobian = np.empty((4, 6))
