@@ -26,9 +26,10 @@ operating point at centred running: the wheelsets on the centreline, the rails a
 static deflection under the tread forces (``solver.nonlinear.simulation.centred_state``).
 The operating point is not force-free at the patch (the spin creepage ∓sin δ_T/r0 of the
 conical tread loads each patch laterally, and the creep law's slope there is not Kalker's),
-so the contact blocks are the law's exact Jacobian at that point, at each speed: the
-complex-step derivative of the compiled law (``solver.nonlinear.contact.tread_jacobian``,
-``solver.complex_step``) with the normal loads at their fixed point, exact to round-off
+so the contact blocks are the law's exact Jacobian at that point, at each speed
+(``solver.nonlinear.contact.tread_jacobian``): the implicit-function derivative of the
+normal loads' fixed point with every partial derivative a complex step of the compiled law
+(``solver.complex_step``), exact to round-off
 (docs/validation.md: 1e-9 of each row against Richardson-extrapolated central differences,
 where the nonlinear model's own linearisation, central differences with
 ``solver.nonlinear.linearization.JACOBIAN_STEP``, carries ~1e-7). It differentiates, in one

@@ -182,15 +182,25 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
     both contact modes, so that the forces are continuous when a flange unloads; a flanging
     rail moves with the wheelset and reacts −(C_R ẏ_W + K_R y_R). The loads are iterated
     until no load changes by more than ``load_tolerance`` (N; at most
-    :data:`LOAD_ITERATIONS` passes). With 0 the iteration stops when a pass leaves every
-    load exactly as it was, real and imaginary parts: the fixed point to round-off.
+    :data:`LOAD_ITERATIONS` passes); with 0 until a pass leaves every load exactly as it was:
+    the fixed point to round-off.
 
     Complex arguments are accepted (every branch looks at real parts, ``max(F_N, 0)`` is
-    ``solver.complex_step.positive_part``): with all six states complex, one of them
-    carrying i·h, the imaginary parts of the outputs over h are their derivatives in it,
-    exact to round-off (``solver.complex_step``; the wagon's linearisation,
-    :func:`tread_jacobian`).
+    ``solver.complex_step.positive_part``): the complex step of :func:`tread_jacobian`.
     """
+    w, inverse, kinematics = _setup(y, psi, ydot, psidot, rail_left, rail_right, flange_left,
+                                    flange_right, p)
+    phi, phidot, reaction_left, reaction_right = kinematics
+    _iterate_loads(w, inverse, psi, ydot, psidot, flange_left, flange_right, phi, phidot,
+                   reaction_left, reaction_right, p, load_tolerance)
+    return _outputs(w, psi, kinematics, p)
+
+
+@njit(cache=True, inline="always")
+def _setup(y, psi, ydot, psidot, rail_left, rail_right, flange_left, flange_right, p):
+    """The work array of the patches, the inverse of the balance matrix and (φ, φ̇, the
+    flanging rails' reactions −(C_R ẏ_W + K_R y_R) left and right) of
+    :func:`wheelset_contact`'s state, in the arithmetic of its arguments."""
     a = p[P.CONTACT_HALF_DISTANCE]
     lam = p[P.CONICITY]
     phi = lam * (2.0 * y - rail_left - rail_right) / (2.0 * a)
@@ -200,14 +210,30 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
     reaction_left = -(p[P.RAIL_DAMPING] * ydot + p[P.RAIL_STIFFNESS] * rail_left)
     reaction_right = -(p[P.RAIL_DAMPING] * ydot + p[P.RAIL_STIFFNESS] * rail_right)
     inverse = dense.inverse(_balance_matrix(w, flange_left, flange_right, p))
+    return w, inverse, (phi, phidot, reaction_left, reaction_right)
+
+
+@njit(cache=True, inline="always")
+def _iterate_loads(w, inverse, psi, ydot, psidot, flange_left, flange_right, phi, phidot,
+                   reaction_left, reaction_right, p, tolerance):
+    """The patch loads w[NORMAL] without creep, then passes of the creep forces at the loads
+    and the balance solved for new ones until no load changes by more than ``tolerance``
+    (N; at most :data:`LOAD_ITERATIONS` passes)."""
     _balance_rhs(w, psi, psidot, flange_left, flange_right, reaction_left, reaction_right, p)
     _solve_loads(w, inverse)
     for _ in range(LOAD_ITERATIONS):
         _creep(w, ydot, phi, phidot, psi, psidot, p)
         _balance_rhs(w, psi, psidot, flange_left, flange_right, reaction_left, reaction_right,
                      p)
-        if _solve_loads(w, inverse) <= load_tolerance:
+        if _solve_loads(w, inverse) <= tolerance:
             break
+
+
+@njit(cache=True, inline="always")
+def _outputs(w, psi, kinematics, p):
+    """:func:`wheelset_contact`'s outputs from the creep forces and loads in ``w``."""
+    a = p[P.CONTACT_HALF_DISTANCE]
+    phi, phidot = kinematics[0], kinematics[1]
     force, moment = 0.0, -p[P.SPIN_INERTIA] * p[P.SPEED] / p[P.ROLLING_RADIUS] * phidot
     rail_force = np.zeros(2, dtype=w.dtype)
     flange_load = np.zeros(2, dtype=w.dtype)
@@ -229,23 +255,64 @@ def wheelset_contact(y, psi, ydot, psidot, rail_left, rail_right, flange_left, f
 
 
 @njit(cache=True)
+def _stepped(state, loads, column, flange_left, flange_right, p):
+    """Complex step of one pass at the converged ``loads``: in state ``column`` (0-5), or in
+    load ``column - 6``. Returns Im/h of (the pass's new loads, the outputs F_Y, M_Z, F_RL,
+    F_RR with the creep forces and loads at ``loads``): ∂T/∂(x, N) and ∂G/∂(x, N)."""
+    z = state.astype(np.complex128)
+    if column < 6:
+        z[column] += 1j * STEP
+    w, inverse, kinematics = _setup(z[0], z[1], z[2], z[3], z[4], z[5], flange_left,
+                                    flange_right, p)
+    n = loads.size
+    w[NORMAL] = loads
+    if column >= 6:
+        w[NORMAL, column - 6] += 1j * STEP
+    phi, phidot, reaction_left, reaction_right = kinematics
+    _creep(w, z[2], phi, phidot, z[1], z[3], p)
+    out = _outputs(w, z[1], kinematics, p)
+    _balance_rhs(w, z[1], z[3], flange_left, flange_right, reaction_left, reaction_right, p)
+    _solve_loads(w, inverse)
+    pass_slopes = np.empty(n)
+    for k in range(n):
+        pass_slopes[k] = w[NORMAL, k].imag / STEP
+    output_slopes = np.empty(4)
+    for row in range(4):
+        output_slopes[row] = out[row].imag / STEP
+    return pass_slopes, output_slopes
+
+
+@njit(cache=True)
 def tread_jacobian(state, flange_left, flange_right, p):
     """∂(F_Y, M_Z, F_RL, F_RR)/∂(y_W, ψ_W, ẏ_W, ψ̇_W, y_RL, y_RR) of :func:`wheelset_contact`
-    at ``state`` (those six, SI) in the given contact modes, 4 × 6, by complex step
-    (``solver.complex_step``): column j is Im F(x + i h e_j)/h with the normal loads
-    iterated to their fixed point (``load_tolerance`` 0: until a pass changes neither part
-    of any load; a tolerance on the value alone can stop before the derivative has
-    converged, at :data:`LOAD_TOLERANCE` by up to 5 % of a row with f12 = 0, where the
-    creep forces leave the loads' values unchanged), so that it is the derivative of the
+    at ``state`` (those six, SI) in the given contact modes, 4 × 6: the derivative of the
     converged law, creepages, creep law, geometry and load balance together, exact to
-    round-off. In the creep law's linear range the derivatives of the patch forces in the
-    creepages are Kalker's coefficients at the patch load (MIT report C-8..C-10, G-10)."""
-    jacobian = np.empty((4, 6))
-    for column in range(6):
-        z = state.astype(np.complex128)
-        z[column] += 1j * STEP
-        out = wheelset_contact(z[0], z[1], z[2], z[3], z[4], z[5], flange_left, flange_right,
-                               p, 0.0)
-        for row in range(4):
-            jacobian[row, column] = out[row].imag / STEP
-    return jacobian
+    round-off. The loads N are the fixed point of one pass N = T(x, N) (creep forces at N,
+    the balance solved; Sections 3.2, 3.7) and the outputs are G(x, N), so by the implicit
+    function theorem
+
+        dF/dx = ∂G/∂x + ∂G/∂N (I − ∂T/∂N)⁻¹ ∂T/∂x
+
+    with every partial derivative a complex step of one pass at the converged real loads
+    (``solver.complex_step``): 6 + (number of patches) passes instead of iterating the
+    step through the fixed point. In the creep law's linear range the derivatives of the
+    patch forces in the creepages are Kalker's coefficients at the patch load (MIT report
+    C-8..C-10, G-10)."""
+    w, inverse, kinematics = _setup(state[0], state[1], state[2], state[3], state[4],
+                                    state[5], flange_left, flange_right, p)
+    phi, phidot, reaction_left, reaction_right = kinematics
+    _iterate_loads(w, inverse, state[1], state[2], state[3], flange_left, flange_right, phi,
+                   phidot, reaction_left, reaction_right, p, 0.0)
+    loads = w[NORMAL].copy()
+    n = loads.size
+    pass_state, output_state = np.empty((n, 6)), np.empty((4, 6))
+    pass_loads, output_loads = np.empty((n, n)), np.empty((4, n))
+    for column in range(6 + n):
+        pass_slopes, output_slopes = _stepped(state, loads, column, flange_left,
+                                              flange_right, p)
+        if column < 6:
+            pass_state[:, column], output_state[:, column] = pass_slopes, output_slopes
+        else:
+            pass_loads[:, column - 6] = pass_slopes
+            output_loads[:, column - 6] = output_slopes
+    return output_state + output_loads @ np.linalg.solve(np.eye(n) - pass_loads, pass_state)
