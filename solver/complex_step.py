@@ -19,9 +19,9 @@ from __future__ import annotations
 from numba import njit
 
 STEP = 1e-30
-"""Imaginary step h, in the SI unit of the differentiated argument: h² f''/f' stays below
-1e-16 of f' for every argument scale of the laws here (lengths ≥ 1e-9 m, creepages ≥ 1e-12),
-and h f' stays far above the smallest double."""
+"""Imaginary step h, in the SI unit of the differentiated argument: the truncation
+h² f‴/(6 f′) is below round-off unless f varies on a scale below 1e-22 of that unit, and
+h·f′ and the products of two imaginary parts (≈ h²) stay far above the smallest double."""
 
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.

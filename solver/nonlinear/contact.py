@@ -9,7 +9,9 @@ heuristic saturation (``solver.creep.heuristic.creep_forces``; or the law
 axes; normal loads from vertical, roll and (two-point) lateral balance (3.2/3.7). Creep
 forces and normal loads depend on each other; they are iterated to a fixed point (1e-6 N), so
 that the forces are the same on both sides of a flange release (flange load zero) and smooth
-enough in the state for the integrator's finite-difference Jacobian.
+enough in the state for the integrator's finite-difference Jacobian. :func:`tread_jacobian`
+is the law's exact Jacobian (implicit function theorem on that fixed point, complex-step
+partials; wagon42's linearisation, ``solver.assembly.wagon``).
 """
 
 from __future__ import annotations
