@@ -6,7 +6,16 @@ import operator
 from functools import lru_cache, reduce
 from typing import TYPE_CHECKING, Annotated, Any, TypeVar, cast
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Discriminator,
+    Field,
+    ModelWrapValidatorHandler,
+    PrivateAttr,
+    Tag,
+    model_validator,
+)
 
 from app.errors import InvalidInput
 from solver import families, presets, stability
@@ -22,15 +31,21 @@ Override = float | str
 OptionsT = TypeVar("OptionsT")
 
 
-def _family(value: Any) -> str:
-    """The ``kind`` of a spec (a dict on input, a model on output); the default if unset."""
-    kind = value.get("kind") if isinstance(value, dict) else getattr(value, "kind", None)
-    return str(kind) if kind is not None else families.DEFAULT_KIND
+def _tag(value: Any) -> str:
+    """The union tag of a spec (a dict on input, a model on output): its family's kind and
+    configuration (``solver.families``; a former kind is read as the configuration it was
+    merged into, a missing kind as the default family)."""
+    if isinstance(value, dict):
+        found, configuration = families.configuration_for(value)
+        if families.is_former_form(value) or value.get("kind", found.kind) == found.kind:
+            return found.tag(configuration)
+        return str(value["kind"])  # unknown: the discriminator's error names the kinds
+    return families.family_of(value).tag(families.configuration_of(value))
 
 
-FAMILY_TAGS = frozenset(FAMILIES)
-"""The ``kind`` values that tag the members of ``VehicleFamily`` (validation errors carry
-the tag after ``spec`` in their location)."""
+FAMILY_TAGS = frozenset(f.tag(c) for f in FAMILIES.values() for c in f.configurations)
+"""The tags of the members of ``VehicleFamily``, one per configuration of each family
+(validation errors carry the tag after ``spec`` in their location)."""
 
 KIND_RULE = "kind must be one of " + ", ".join(
     f"{f.kind} ({f.title}{', the default' if f.kind == families.DEFAULT_KIND else ''})"
@@ -41,15 +56,21 @@ if TYPE_CHECKING:
     VehicleFamily = Vehicle
 else:
     VehicleFamily = Annotated[
-        reduce(operator.or_, (Annotated[f.spec_class, Tag(f.kind)] for f in FAMILIES.values())),
-        Discriminator(_family, custom_error_type="kind", custom_error_message=KIND_RULE),
+        reduce(operator.or_, (Annotated[c.spec_class, Tag(f.tag(c))]
+                              for f in FAMILIES.values() for c in f.configurations)),
+        Discriminator(_tag, custom_error_type="kind", custom_error_message=KIND_RULE),
     ]
-"""A whole-vehicle spec chosen by its ``kind``, so that a bad spec's errors are those of its
-own family only (tried in turn, every other family's errors followed the real one)."""
+"""A whole-vehicle spec chosen by its ``kind`` (and its family's configuration field), so
+that a bad spec's errors are those of its own family and configuration only (tried in turn,
+every other family's errors followed the real one)."""
 
 SPEC_DESCRIPTION = "A full vehicle spec (SI numbers or strings with units), by `kind`: " + \
-    ", ".join(f"{f.title} ({f.kind}{', default' if f.kind == families.DEFAULT_KIND else ''})"
-              for f in FAMILIES.values())
+    "; ".join(
+        f"{f.title} ({f.kind}{', default' if f.kind == families.DEFAULT_KIND else ''}"
+        + (f"; by `{f.discriminator}`: "
+           + ", ".join(f"{c.name} ({c.title}{', default' if i == 0 else ''})"
+                       for i, c in enumerate(f.configurations)) if f.discriminator else "")
+        + ")" for f in FAMILIES.values())
 
 
 def as_vehicle(spec: SpecModel) -> Vehicle:
@@ -81,6 +102,22 @@ class VehicleInput(BaseModel):
     )
     spec: VehicleFamily | None = Field(
         default=None, description=SPEC_DESCRIPTION)
+
+    _former_kind: bool = PrivateAttr(default=False)
+
+    @model_validator(mode="wrap")
+    @classmethod
+    def _note_former_kind(cls, body: Any, handler: ModelWrapValidatorHandler[Any]) -> Any:
+        model = handler(body)
+        if isinstance(model, VehicleInput) and isinstance(body, dict):
+            model._former_kind = families.is_former_form(body.get("spec"))
+        return model
+
+    @property
+    def former_kind(self) -> bool:
+        """Whether ``spec`` named a former kind (``solver.families.current_form`` read it
+        as its configuration; the answer carries the deprecation headers)."""
+        return self._former_kind
 
     @model_validator(mode="after")
     def _one_source(self) -> VehicleInput:

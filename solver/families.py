@@ -1,12 +1,17 @@
 """The vehicle families: the one declaration of what each spec ``kind`` is and can do.
 
-A family is a spec class, its named linear models (one the default), its nonlinear
-hunting backend and the analyses it supports. Everything else that needs to know reads it
-from here: ``solver.spec.spec_class``, ``stability.analyze`` and ``critical_speeds`` (through
-``solver.stability.families``), ``solver.nonlinear.simulate``, ``critical_speed`` and
-``bifurcation_diagram`` (through :func:`nonlinear_backend`), the HTTP vehicle union and its
-checks (``app/vehicles.py``), the command line's checks and the capability table of
-docs/api.md (:func:`capability_table`). Adding a family is one :class:`Family` entry below.
+A family is one ``kind`` of vehicle in one or more configurations (the three-piece freight
+family: rigid truck frames, or side frames that warp); each configuration is a spec class,
+its named linear models (one the default), its nonlinear hunting backend and the analyses it
+supports, and a spec field (the family's ``discriminator``) names it. Everything else that
+needs to know reads it from here: ``solver.spec.spec_class``, ``stability.analyze`` and
+``critical_speeds`` (through ``solver.stability.families``), ``solver.nonlinear.simulate``,
+``critical_speed`` and ``bifurcation_diagram`` (through :func:`nonlinear_backend`), the HTTP
+vehicle union and its checks (``app/vehicles.py``), the command line's checks and the
+capability table of docs/api.md (:func:`capability_table`). Adding a family is one
+:class:`Family` entry below;
+a kind that was merged into a family stays readable for one release through the family's
+``former_kinds`` (:func:`current_form`).
 
 The linear-model builders and the nonlinear backends import their model modules when
 called, so looking a family up imports no model and nothing registers itself as a side
@@ -15,8 +20,10 @@ effect of an import.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from datetime import date
 from typing import TYPE_CHECKING, Any, Literal
 
 from solver.spec.base import SpecError, SpecModel
@@ -75,20 +82,21 @@ class NonlinearBackend:
 
 
 class UnsupportedStrategy(SpecError):
-    """``strategy`` (e.g. continuation) is not available for ``family``'s nonlinear model
-    (a :class:`SpecError` on ``kind``); the message says what it has instead."""
+    """``strategy`` (e.g. continuation) is not available for the nonlinear model of
+    ``spec``'s family and configuration (a :class:`SpecError` on ``kind``); the message
+    says what it has instead."""
 
-    def __init__(self, family: Family, strategy: Strategy, wanted: str):
-        self.family = family
+    def __init__(self, spec: Any, strategy: Strategy, wanted: str):
+        self.family, self.configuration = family_of(spec), configuration_of(spec)
         self.strategy = strategy
-        backend = family.nonlinear
+        backend = self.configuration.nonlinear
         has = (", ".join(STRATEGIES[s] for s in STRATEGIES if s in backend.strategies)
                if backend else "none")
+        model = f"nonlinear model: {backend.description if backend else 'none'}"
         self.message = (
-            f"{wanted} needs {STRATEGIES[strategy]}, which the {family.title} family (kind "
-            f"{family.kind!r}, nonlinear model: "
-            f"{backend.description if backend else 'none'}) does not have yet; it has: "
-            f"{has}")
+            f"{wanted} needs {STRATEGIES[strategy]}, which "
+            f"{described(self.family, self.configuration, model)} does not have yet; it "
+            f"has: {has}")
         super().__init__([("kind", self.message)])
 
 CurvingBackend = Callable[[Any, Any, Any], Any]
@@ -97,28 +105,40 @@ family's curving runs (``solver.curving.analyze`` dispatches on it)."""
 
 
 class UnsupportedAnalysis(SpecError):
-    """``analysis`` is not available for ``family`` (a :class:`SpecError` on ``kind``, so a
-    ``ValueError`` too); the message names the family, the analysis and who can run it."""
+    """``analysis`` is not available for ``spec``'s family, or for its configuration (a
+    :class:`SpecError` on ``kind``, so a ``ValueError`` too); the message names the family,
+    the configuration, the analysis and who can run it."""
 
-    def __init__(self, family: Family, analysis: Analysis):
-        self.family = family
+    def __init__(self, spec: Any, analysis: Analysis):
+        self.family, self.configuration = family_of(spec), configuration_of(spec)
         self.analysis = analysis
-        able = [f"the {f.title} (kind {f.kind!r}, e.g. preset {f.example_preset})"
-                for f in supporting(analysis)]
+        able = [described(f, c, f"e.g. preset {c.example_preset}")
+                for f, c in supporting_configurations(analysis)]
         self.message = (
-            f"{ANALYSES[analysis]} is not available for the {family.title} family "
-            f"(kind {family.kind!r}); it supports {family.supports_text()}"
+            f"{ANALYSES[analysis]} is not available for "
+            f"{described(self.family, self.configuration)}; it supports "
+            f"{self.configuration.supports_text()}"
             + (f"; {analysis} runs {', '.join(able)}" if able else ""))
         super().__init__([("kind", self.message)])
 
 
-@dataclass(frozen=True)
-class Family:
-    """One vehicle family: its ``kind``, spec class, linear models and analyses."""
+def described(found: Family, configuration: Configuration, *more: str) -> str:
+    """'the <family> family (kind '<kind>'; <discriminator> '<name>': <title>; <more>)'."""
+    parts = [f"kind {found.kind!r}", *(
+        [f"{found.discriminator} {configuration.name!r}: {configuration.title}"]
+        if found.discriminator else []), *more]
+    return f"the {found.title} family ({'; '.join(parts)})"
 
-    kind: str
+
+@dataclass(frozen=True)
+class Configuration:
+    """One configuration of a family: the spec class that describes it, its linear
+    models and the analyses it supports. A family of one configuration has ``name`` None."""
+
+    name: str | None
+    """The value of the family's discriminator field that selects it (None: the only one)."""
     title: str
-    """The family in words, e.g. 'MIT generic truck'."""
+    """The configuration in words, e.g. 'rigid truck frames (Kanoje wagon)'."""
     source: str
     """Where its models come from (seed section or paper)."""
     spec_class: type[SpecModel]
@@ -132,8 +152,8 @@ class Family:
     nonlinear: NonlinearBackend | None = None
     """Its nonlinear hunting model (with nonlinear-hunting only)."""
     assemblies: Mapping[str, Assembly] = field(default_factory=dict)
-    """Its assembled models by configuration ("vehicle" the whole vehicle; the generic
-    truck also "truck6", the front truck): what the assembled nonlinear backend runs."""
+    """Its assembled models by name ("vehicle" the whole vehicle; the generic truck also
+    "truck6", the front truck): what the assembled nonlinear backend runs."""
     curving: CurvingBackend | None = None
     """Its curving solver (needed when it supports "curving")."""
     curving_fields: frozenset[str] | None = None
@@ -141,19 +161,20 @@ class Family:
     field away from its default is refused (``solver.curving.check_condition``)."""
 
     def __post_init__(self) -> None:
+        which = self.spec_class.__name__
         if "curving" in self.analyses and self.curving is None:
-            raise ValueError(f"{self.kind}: curving needs a curving backend")
+            raise ValueError(f"{which}: curving needs a curving backend")
         if ("linear-stability" in self.analyses) != bool(self.linear_models):
-            raise ValueError(f"{self.kind}: linear-stability needs linear models and only it")
+            raise ValueError(f"{which}: linear-stability needs linear models and only it")
         if ("nonlinear-hunting" in self.analyses) != (self.nonlinear is not None):
-            raise ValueError(f"{self.kind}: nonlinear-hunting needs a nonlinear backend "
+            raise ValueError(f"{which}: nonlinear-hunting needs a nonlinear backend "
                              "and only it")
         if self.nonlinear is ASSEMBLED_HUNTING and "vehicle" not in self.assemblies:
-            raise ValueError(f"{self.kind}: the assembled nonlinear backend needs its "
+            raise ValueError(f"{which}: the assembled nonlinear backend needs its "
                              "'vehicle' assembly")
         if (isinstance(self.default_linear_model, str)
                 and self.default_linear_model not in self.linear_models):
-            raise ValueError(f"{self.kind}: default model {self.default_linear_model!r} is "
+            raise ValueError(f"{which}: default model {self.default_linear_model!r} is "
                              "not among its linear models")
 
     def default_model_for(self, spec: Any) -> str:
@@ -165,6 +186,59 @@ class Family:
     def supports_text(self) -> str:
         """The analyses it supports, in the words of :data:`ANALYSES`' keys."""
         return ", ".join(a for a in ANALYSES if a in self.analyses) or "no analysis"
+
+
+class DeprecatedKindWarning(FutureWarning):
+    """A spec names a kind that has been merged into a family (:func:`current_form`); a
+    ``FutureWarning``, so that a command-line user sees it too."""
+
+
+@dataclass(frozen=True)
+class Family:
+    """One vehicle family: its ``kind`` and its configurations (the first the default)."""
+
+    kind: str
+    title: str
+    """The family in words, e.g. 'MIT generic truck'."""
+    configurations: tuple[Configuration, ...]
+    discriminator: str | None = None
+    """The spec field whose value names the configuration (None: a single configuration);
+    a spec without it is the first configuration."""
+    former_kinds: Mapping[str, str] = field(default_factory=dict)
+    """A deprecated kind -> the configuration it is read as (:func:`current_form`)."""
+
+    def __post_init__(self) -> None:
+        names = [c.name for c in self.configurations]
+        if not names or len(set(names)) != len(names):
+            raise ValueError(f"{self.kind}: configurations must be named uniquely")
+        if (self.discriminator is None) != (names == [None]):
+            raise ValueError(f"{self.kind}: a family of several configurations names them "
+                             "by a discriminator field, a single one has neither")
+        if not set(self.former_kinds.values()) <= set(names):
+            raise ValueError(f"{self.kind}: a former kind must name one of its configurations")
+
+    @property
+    def analyses(self) -> frozenset[Analysis]:
+        """What at least one of its configurations supports."""
+        return frozenset().union(*(c.analyses for c in self.configurations))
+
+    def configuration(self, name: str | None) -> Configuration:
+        """The configuration called ``name`` (None: the first); SpecError on the
+        discriminator field otherwise."""
+        if name is None:
+            return self.configurations[0]
+        for found in self.configurations:
+            if found.name == name:
+                return found
+        raise SpecError([(self.discriminator or "kind",
+                          f"the {self.title} family (kind {self.kind!r}) has no configuration "
+                          f"{name!r}; use one of "
+                          + ", ".join(repr(c.name) for c in self.configurations))])
+
+    def tag(self, configuration: Configuration) -> str:
+        """The tag of ``configuration`` in the HTTP union: the kind, and the configuration's
+        name after a colon when the family has several."""
+        return self.kind if configuration.name is None else f"{self.kind}:{configuration.name}"
 
 
 def _truck6(spec: Any, truck: Any, assumptions: Assumptions) -> LinearModel:
@@ -331,55 +405,76 @@ def _locomotive_fits(spec: Any, name: str) -> str | None:
 
 
 Vehicle = VehicleSpec | FreightWagonSpec | ThreePieceFreightCarSpec | LocomotiveSpec
-"""The static type of a whole-vehicle spec: the spec classes of :data:`FAMILIES` (mypy
-needs them spelled out; a test checks that they are exactly those of ``FAMILIES``)."""
+"""The static type of a whole-vehicle spec: the spec classes of the configurations of
+:data:`FAMILIES` (mypy needs them spelled out; a test checks that they are exactly
+those)."""
 
 DEFAULT_KIND = "generic-truck"
 """The family of a spec without ``kind``."""
 
 FAMILIES: dict[str, Family] = {f.kind: f for f in (
-    Family(
-        "generic-truck", "MIT generic truck", "Wormley, Hedrick, Nagurka (1984) App. C-E, H",
+    Family("generic-truck", "MIT generic truck", (Configuration(
+        None, "MIT generic truck", "Wormley, Hedrick, Nagurka (1984) App. C-E, H",
         VehicleSpec, "mit-conventional-new",
         frozenset({"linear-stability", "nonlinear-hunting", "curving"}),
         {"truck6": _truck6, "vehicle15": _vehicle15}, "truck6", nonlinear=ASSEMBLED_HUNTING,
         assemblies={"vehicle": _vehicle15_assembly, "truck6": _truck6_assembly},
-        curving=_truck_curving),
+        curving=_truck_curving),)),
     Family(
-        "three-piece-freight", "Kanoje freight wagon",
-        "Kanoje, Sharma, Harsha (2017), linearised about the centred state",
-        FreightWagonSpec, "indian-freight-empty",
-        frozenset({"linear-stability", "nonlinear-hunting", "curving"}),
-        {"wagon42": _wagon42}, "wagon42", nonlinear=WAGON_HUNTING, curving=_wagon_curving,
-        curving_fields=ASSEMBLED_CURVING_FIELDS),
-    Family(
-        "three-piece-freight-car", "Garg freight car",
-        "Garg & Dukkipati ch. 7, 25-DOF three-piece-truck freight car",
-        ThreePieceFreightCarSpec, "freight-three-piece",
-        frozenset({"linear-stability", "nonlinear-hunting", "curving"}),
-        {"freight25": _freight25}, "freight25", nonlinear=ASSEMBLED_HUNTING,
-        assemblies={"vehicle": _freight25_assembly}, curving=_freight_car_curving,
-        curving_fields=ASSEMBLED_CURVING_FIELDS),
-    Family(
-        "locomotive", "locomotive", "Garg & Dukkipati ch. 7, Tables 7.2/7.3",
+        "three-piece-freight", "three-piece freight car", (
+            Configuration(
+                "rigid", "rigid truck frames, Kanoje wagon",
+                "Kanoje, Sharma, Harsha (2017), linearised about the centred state",
+                FreightWagonSpec, "indian-freight-empty",
+                frozenset({"linear-stability", "nonlinear-hunting", "curving"}),
+                {"wagon42": _wagon42}, "wagon42", nonlinear=WAGON_HUNTING,
+                curving=_wagon_curving, curving_fields=ASSEMBLED_CURVING_FIELDS),
+            Configuration(
+                "side-frames", "side frames with warp, Garg freight car",
+                "Garg & Dukkipati ch. 7, 25-DOF three-piece-truck freight car",
+                ThreePieceFreightCarSpec, "freight-three-piece",
+                frozenset({"linear-stability", "nonlinear-hunting", "curving"}),
+                {"freight25": _freight25}, "freight25", nonlinear=ASSEMBLED_HUNTING,
+                assemblies={"vehicle": _freight25_assembly}, curving=_freight_car_curving,
+                curving_fields=ASSEMBLED_CURVING_FIELDS)),
+        discriminator="truck_frame",
+        former_kinds={"three-piece-freight-car": "side-frames"}),
+    Family("locomotive", "locomotive", (Configuration(
+        None, "locomotive", "Garg & Dukkipati ch. 7, Tables 7.2/7.3",
         LocomotiveSpec, "locomotive-4axle",
         frozenset({"linear-stability", "nonlinear-hunting", "curving"}),
         {name: _locomotive for name in LOCOMOTIVE_MODELS},
         lambda spec: "loco17" if spec.axles_per_truck == 2 else "loco21",
         _locomotive_fits, nonlinear=ASSEMBLED_HUNTING,
         assemblies={"vehicle": _locomotive_assembly}, curving=_locomotive_curving,
-        curving_fields=LOCOMOTIVE_CURVING_FIELDS),
+        curving_fields=LOCOMOTIVE_CURVING_FIELDS),)),
 )}
 """Every family by its ``kind``: the only list of what a family supports."""
 
+FORMER_KINDS_SUNSET = date(2027, 3, 31)
+"""After this day (the next release) the former kinds are no longer read (docs/api.md; the
+service's ``Sunset`` header, ``app/deprecation.py``, is its last second)."""
+
+
+def _former(kind: Any) -> tuple[Family, str] | None:
+    """The family and configuration a deprecated ``kind`` is read as (None: not one)."""
+    for found in FAMILIES.values():
+        if kind in found.former_kinds:
+            return found, found.former_kinds[kind]
+    return None
+
 
 def family(kind: str | None) -> Family:
-    """The family of ``kind`` (None: the default family); SpecError on ``kind`` otherwise."""
-    try:
-        return FAMILIES[DEFAULT_KIND if kind is None else kind]
-    except KeyError:
-        raise SpecError([("kind", f"unknown vehicle kind {kind!r}; use one of "
-                                  + ", ".join(FAMILIES))]) from None
+    """The family of ``kind`` (None: the default family; a former kind: the family it was
+    merged into); SpecError on ``kind`` otherwise."""
+    key = DEFAULT_KIND if kind is None else kind
+    if key in FAMILIES:
+        return FAMILIES[key]
+    former = _former(key)
+    if former is not None:
+        return former[0]
+    raise SpecError([("kind", f"unknown vehicle kind {kind!r}; use one of "
+                              + ", ".join(FAMILIES))])
 
 
 def family_of(spec: Any) -> Family:
@@ -387,79 +482,137 @@ def family_of(spec: Any) -> Family:
     return family(getattr(spec, "kind", None))
 
 
-def require(spec: Any, analysis: Analysis) -> Family:
-    """The family of ``spec``; :class:`UnsupportedAnalysis` if it cannot run ``analysis``."""
-    found = spec if isinstance(spec, Family) else family_of(spec)
+def configuration_of(spec: Any) -> Configuration:
+    """The configuration of a validated spec (by its family's discriminator field)."""
+    found = family_of(spec)
+    return found.configuration(
+        getattr(spec, found.discriminator) if found.discriminator else None)
+
+
+def configuration_for(data: Any) -> tuple[Family, Configuration]:
+    """The family and configuration of a spec dictionary before validation, by its
+    ``kind`` (a former kind: the configuration it is read as) and the family's
+    discriminator; the default family for a missing or unknown kind and the first
+    configuration for a missing or unknown discriminator, whose validation then names
+    the bad field."""
+    kind = data.get("kind", DEFAULT_KIND) if isinstance(data, dict) else DEFAULT_KIND
+    former = _former(kind)
+    if former is not None:
+        return former[0], former[0].configuration(former[1])
+    found = FAMILIES.get(kind, FAMILIES[DEFAULT_KIND])
+    name = data.get(found.discriminator) if found.discriminator else None
+    chosen = next((c for c in found.configurations if c.name == name),
+                  found.configurations[0])
+    return found, chosen
+
+
+def is_former_form(data: Any) -> bool:
+    """Whether a spec dictionary names a former kind (:func:`current_form` rewrites it)."""
+    return isinstance(data, dict) and _former(data.get("kind")) is not None
+
+
+def current_form(data: Any) -> Any:
+    """A spec dictionary with a former kind rewritten as its family's kind and
+    configuration (a :class:`DeprecatedKindWarning`); anything else unchanged. The spec
+    classes of configurations with former kinds call it before validation, so that
+    stored specs, files and requests of the former kind still load."""
+    if not is_former_form(data):
+        return data
+    old = data["kind"]
+    former = _former(old)
+    assert former is not None  # is_former_form
+    found, name = former
+    warnings.warn(
+        f"vehicle kind {old!r} is deprecated and read as kind {found.kind!r} with "
+        f"{found.discriminator} {name!r}; it is no longer accepted after "
+        f"{FORMER_KINDS_SUNSET.isoformat()}", DeprecatedKindWarning, stacklevel=2)
+    return {**data, "kind": found.kind, **({found.discriminator: name}
+                                           if found.discriminator else {})}
+
+
+def require(spec: Any, analysis: Analysis) -> Configuration:
+    """The configuration of ``spec``; :class:`UnsupportedAnalysis` if it cannot run
+    ``analysis``."""
+    found = configuration_of(spec)
     if analysis not in found.analyses:
-        raise UnsupportedAnalysis(found, analysis)
+        raise UnsupportedAnalysis(spec, analysis)
     return found
 
 
 def nonlinear_backend(spec: Any) -> NonlinearBackend:
-    """The nonlinear hunting backend of ``spec``'s family; :class:`UnsupportedAnalysis`
+    """The nonlinear hunting backend of ``spec``'s configuration; :class:`UnsupportedAnalysis`
     if it has none."""
     backend = require(spec, "nonlinear-hunting").nonlinear
-    assert backend is not None  # Family.__post_init__: nonlinear-hunting has a backend
+    assert backend is not None  # Configuration.__post_init__: nonlinear-hunting has one
     return backend
 
 
-def assembly(spec: Any, configuration: str = "vehicle") -> Assembly:
-    """The assembled model of ``spec``'s family in ``configuration``; ValueError naming
-    the family and the configurations it has (none: no assembled model)."""
-    found = family_of(spec)
+def assembly(spec: Any, name: str = "vehicle") -> Assembly:
+    """The assembled model called ``name`` of ``spec``'s configuration; ValueError naming
+    the family, the configuration and the assemblies it has (none: no assembled model)."""
+    found = configuration_of(spec)
     try:
-        return found.assemblies[configuration]
+        return found.assemblies[name]
     except KeyError:
         raise ValueError(
-            f"no assembled {configuration!r} model for the {found.title} family (kind "
-            f"{found.kind!r}); it has: {', '.join(found.assemblies) or 'none'}") from None
+            f"no assembled {name!r} model for {described(family_of(spec), found)}; it has: "
+            f"{', '.join(found.assemblies) or 'none'}") from None
 
 
 def require_backend(spec: Any, name: str) -> NonlinearBackend:
     """:func:`nonlinear_backend`, which must be the one called ``name`` (a model module's
-    own entry refusing another family's spec): ``UnsupportedAnalysis``, or a
+    own entry refusing another configuration's spec): ``UnsupportedAnalysis``, or a
     :class:`SpecError` on ``kind`` that names the dispatching entry point."""
     backend = nonlinear_backend(spec)
     if backend.name != name:
-        found = family_of(spec)
-        raise SpecError([("kind", f"this is the {name} nonlinear model; the {found.title} "
-                                  f"family (kind {found.kind!r}) runs on the {backend.name} "
-                                  "one: call solver.nonlinear.simulate, critical_speed or "
-                                  "bifurcation_diagram, which choose it")])
+        which = described(family_of(spec), configuration_of(spec))
+        raise SpecError([("kind", f"this is the {name} nonlinear model; {which} runs on "
+                                  f"the {backend.name} one: call solver.nonlinear.simulate, "
+                                  "critical_speed or bifurcation_diagram, which choose it")])
     return backend
 
 
+def supporting_configurations(analysis: Analysis) -> list[tuple[Family, Configuration]]:
+    """Every (family, configuration) that runs ``analysis``."""
+    return [(f, c) for f in FAMILIES.values() for c in f.configurations
+            if analysis in c.analyses]
+
+
 def supporting(analysis: Analysis) -> list[Family]:
-    """The families that run ``analysis``."""
+    """The families of which a configuration runs ``analysis``."""
     return [f for f in FAMILIES.values() if analysis in f.analyses]
 
 
 def linear_model_names() -> list[str]:
-    """Every linear model of every family."""
-    return [name for f in FAMILIES.values() for name in f.linear_models]
+    """Every linear model of every configuration of every family."""
+    return [name for f in FAMILIES.values() for c in f.configurations
+            for name in c.linear_models]
 
 
-def _capability_cell(f: Family, analysis: Analysis) -> str:
+def _capability_cell(c: Configuration, analysis: Analysis) -> str:
     """yes/no; for nonlinear hunting the backend and its strategies."""
-    if analysis not in f.analyses:
+    if analysis not in c.analyses:
         return "no"
-    if analysis == "nonlinear-hunting" and f.nonlinear is not None:
-        strategies = ", ".join(s for s in STRATEGIES if s in f.nonlinear.strategies)
-        return f"yes ({f.nonlinear.name}: {strategies})"
+    if analysis == "nonlinear-hunting" and c.nonlinear is not None:
+        strategies = ", ".join(s for s in STRATEGIES if s in c.nonlinear.strategies)
+        return f"yes ({c.nonlinear.name}: {strategies})"
     return "yes"
 
 
 def capability_table() -> str:
-    """The Markdown table of families × analyses (docs/api.md carries it verbatim)."""
-    head = ["family (`kind`)", "example preset", "linear models (default first)",
-            *ANALYSES]
+    """The Markdown table of families (one row per configuration) × analyses (docs/api.md
+    carries it verbatim)."""
+    head = ["family (`kind`)", "configuration", "example preset",
+            "linear models (default first)", *ANALYSES]
     rows = []
     for f in FAMILIES.values():
-        models = list(f.linear_models)
-        if isinstance(f.default_linear_model, str):
-            models.sort(key=lambda name: name != f.default_linear_model)
-        rows.append([f"{f.title} (`{f.kind}`)", f"`{f.example_preset}`",
-                     ", ".join(models) or "-",
-                     *(_capability_cell(f, a) for a in ANALYSES)])
+        for c in f.configurations:
+            models = list(c.linear_models)
+            if isinstance(c.default_linear_model, str):
+                models.sort(key=lambda name: name != c.default_linear_model)
+            rows.append([f"{f.title} (`{f.kind}`)",
+                         f"{c.title} (`{f.discriminator}: {c.name}`)" if c.name else "-",
+                         f"`{c.example_preset}`", ", ".join(models) or "-",
+                         *(_capability_cell(c, a) for a in ANALYSES)])
     lines = [head, ["---"] * len(head), *rows]
     return "\n".join("| " + " | ".join(line) + " |" for line in lines) + "\n"

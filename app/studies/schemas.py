@@ -75,6 +75,11 @@ class StudyRequest(FlatFormRequest):
     def nested(cls, body: Any) -> Any:
         return nest_flat_study_options(body)
 
+    @property
+    def former_kind(self) -> bool:
+        """Whether the base vehicle's spec named a former kind."""
+        return self.base.former_kind
+
     @model_validator(mode="after")
     def _kind_has_its_inputs(self) -> StudyRequest:
         check(self.kind, self.options)

@@ -1,22 +1,22 @@
 """Nonlinear hunting of every family: ``solver.nonlinear.simulate``, ``critical_speed`` and
-``bifurcation_diagram`` run the backend ``solver.families`` gives the spec's family.
+``bifurcation_diagram`` run the backend ``solver.families`` gives the spec's configuration.
 
 Backends (``solver.families.NonlinearBackend``): the Kanoje wagon's 42-state model
-(``three-piece-freight``: ``solver.nonlinear.simulation``, ``critical_speed``,
-``continuation``) and the assembled model with nonlinear wheel/rail forces
-(``generic-truck``, ``three-piece-freight-car``, ``locomotive``: ``solver.assembly.
-nonlinear``, ``nonlinear_critical_speed``, ``orbits``, on the spec's own wheel/rail
-geometry, see ``solver.assembly.nonlinear.spec_contact``). Both have the continuation of
-the periodic orbits (``solver.nonlinear.continuation.follow_branch`` on the backend's orbit
-family) and the ramp; a backend without continuation would have its bifurcation diagram
-refused (``UnsupportedStrategy``).
+(``three-piece-freight`` with rigid truck frames: ``solver.nonlinear.simulation``,
+``critical_speed``, ``continuation``) and the assembled model with nonlinear wheel/rail
+forces (``generic-truck``, ``three-piece-freight`` with side frames, ``locomotive``:
+``solver.assembly.nonlinear``, ``nonlinear_critical_speed``, ``orbits``, on the spec's own
+wheel/rail geometry, see ``solver.assembly.nonlinear.spec_contact``). Both have the
+continuation of the periodic orbits (``solver.nonlinear.continuation.follow_branch`` on the
+backend's orbit family) and the ramp; a backend without continuation would have its
+bifurcation diagram refused (``UnsupportedStrategy``).
 """
 
 from __future__ import annotations
 
 from typing import Any, Literal
 
-from solver.families import UnsupportedStrategy, family_of, nonlinear_backend
+from solver.families import UnsupportedStrategy, nonlinear_backend
 from solver.nonlinear.continuation import BifurcationDiagram
 from solver.nonlinear.options import DEFAULT_OPTIONS, NonlinearOptions
 from solver.nonlinear.result import NonlinearCriticalSpeed
@@ -53,7 +53,7 @@ def bifurcation_diagram(spec: Any, speed_range: tuple[float, float] | None = Non
     continuation."""
     backend = nonlinear_backend(spec)
     if backend.bifurcation_diagram is None:
-        raise UnsupportedStrategy(family_of(spec), "continuation",
+        raise UnsupportedStrategy(spec, "continuation",
                                   "the bifurcation diagram (unstable orbits and folds)")
     diagram: BifurcationDiagram = backend.bifurcation_diagram(spec, speed_range, **options)
     return diagram

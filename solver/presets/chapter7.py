@@ -78,7 +78,8 @@ def freight_three_piece() -> dict[str, Any]:
     carbody_mass = HOPPER_GROSS_MASS - 2 * BOLSTER_MASS - 4 * SIDE_FRAME_MASS - 4 * WHEELSET_MASS
     wheel_load = HOPPER_GROSS_MASS * GRAVITY / 8
     return {
-        "kind": "three-piece-freight-car",
+        "kind": "three-piece-freight",
+        "truck_frame": "side-frames",
         "carbody": {
             "mass": carbody_mass,
             # ASSUMED: uniform box 14.0 m x 3.1 m x 3.2 m (hopper body with lading).

@@ -17,12 +17,13 @@ from solver.spec.vehicle import (
 
 
 def spec_class(data: dict[str, Any]) -> type[SpecModel]:
-    """The spec class of a stored or submitted spec dictionary, by its ``kind``
-    (``solver.families``; the default family when absent or unknown, whose validation then
-    names the bad ``kind``)."""
-    from solver.families import DEFAULT_KIND, FAMILIES
+    """The spec class of a stored or submitted spec dictionary, by its ``kind`` and its
+    family's configuration field (``solver.families.configuration_for``: a former kind is
+    read as the configuration it was merged into; the default family when absent or
+    unknown, whose validation then names the bad ``kind``)."""
+    from solver.families import configuration_for
 
-    return FAMILIES.get(data.get("kind", DEFAULT_KIND), FAMILIES[DEFAULT_KIND]).spec_class
+    return configuration_for(data)[1].spec_class
 
 
 __all__ = [

@@ -189,11 +189,16 @@ class Rail(SpecModel):
 
 class FreightWagonSpec(SpecModel):
     """A wagon: carbody, two three-piece bogies (frame + bolster), four wheelsets, flexible
-    rails."""
+    rails: the rigid-frame configuration of the three-piece freight family (``truck_frame``
+    ``"rigid"``, the default, so that a spec of the family without it is this one)."""
 
     kind: Literal["three-piece-freight"] = Field(
-        default="three-piece-freight", description="Spec family: three-piece-bogie freight wagon"
-    )
+        default="three-piece-freight",
+        description="Spec family: freight car on three-piece trucks (solver.families)")
+    truck_frame: Literal["rigid"] = Field(
+        default="rigid",
+        description="Configuration of the three-piece family: rigid truck frames (each "
+                    "side-frame pair one body, lateral and yaw; Kanoje et al.), the default")
     name: str = Field(default="custom", description="Label of the wagon")
     description: str = Field(default="", description="Free text, e.g. the source")
     carbody: FreightCarbody

@@ -11,7 +11,7 @@ follow the MIT vehicle's where the element is the same. All values SI; unit stri
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
@@ -159,11 +159,20 @@ class ThreePieceSecondary(SpecModel):
 
 
 class ThreePieceFreightCarSpec(SpecModel):
-    """A four-axle freight car on two three-piece trucks (linear model freight25)."""
+    """A four-axle freight car on two three-piece trucks (linear model freight25): the
+    side-frame configuration of the three-piece freight family. The former kind
+    ``three-piece-freight-car`` is read as it for one release (``solver.families.
+    current_form``)."""
 
-    kind: Literal["three-piece-freight-car"] = Field(
-        default="three-piece-freight-car",
-        description="Spec family: freight car on three-piece trucks (Garg & Dukkipati 7.3)")
+    kind: Literal["three-piece-freight"] = Field(
+        default="three-piece-freight",
+        description="Spec family: freight car on three-piece trucks (solver.families)")
+    truck_frame: Literal["side-frames"] = Field(
+        default="side-frames",
+        description="Configuration of the three-piece family: side frames that warp (four "
+                    "side frames, warp restraint, side bearers; Garg & Dukkipati 7.3). A "
+                    "spec of the family must give it: without it the spec is the rigid-frame "
+                    "one")
     name: str = Field(default="custom", description="Label of the car")
     description: str = Field(default="", description="Free text, e.g. the source")
     carbody: CarbodyWithLading
@@ -186,6 +195,13 @@ class ThreePieceFreightCarSpec(SpecModel):
         "secondary.yaw_stiffness": "secondary.yaw_damping",
         "secondary.side_bearer_vertical_stiffness": "secondary.side_bearer_vertical_damping",
     }
+
+    @model_validator(mode="before")
+    @classmethod
+    def _former_kind(cls, data: Any) -> Any:
+        from solver.families import current_form
+
+        return current_form(data)
 
     @model_validator(mode="after")
     def _geometry_consistent(self) -> ThreePieceFreightCarSpec:

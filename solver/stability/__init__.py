@@ -22,7 +22,7 @@ from solver.stability.critical_speed import (
     scan,
 )
 from solver.stability.families import build as _build
-from solver.stability.families import family_of, resolve_model
+from solver.stability.families import configuration_of, resolve_model
 from solver.stability.inverse import solve_for_critical_speed
 from solver.stability.modal import modes
 from solver.stability.options import Options
@@ -39,8 +39,8 @@ __all__ = [
     "StabilityResult",
     "analyze",
     "build_model",
+    "configuration_of",
     "critical_speeds",
-    "family_of",
     "resolve_model",
     "solve_for_critical_speed",
 ]

@@ -132,8 +132,9 @@ def test_ramp_critical_speed_of_a_locomotive_on_s1002():
 
 
 def test_a_family_without_an_assembly_is_refused_by_name():
-    with pytest.raises(ValueError, match=r"Kanoje freight wagon family \(kind "
-                                         r"'three-piece-freight'\); it has: none"):
+    with pytest.raises(ValueError, match=r"three-piece freight car family \(kind "
+                                         r"'three-piece-freight'; truck_frame 'rigid'.*\); "
+                                         r"it has: none"):
         NonlinearVehicle.of(presets.load("indian-freight-empty"))
 
 

@@ -23,21 +23,24 @@ from solver.studies.options import StudyOptions
 SHORT = NonlinearOptions(method="nonlinear", duration=2.0, settle=4.0)
 """A cheap ramp (short runs place the critical speed a little low: only its existence and
 bounds are checked here)."""
-ASSEMBLED = [kind for kind, f in FAMILIES.items()
-             if f.nonlinear is families.ASSEMBLED_HUNTING]
+ASSEMBLED = [c.example_preset for f in FAMILIES.values() for c in f.configurations
+             if c.nonlinear is families.ASSEMBLED_HUNTING]
 
 
 def test_every_family_has_nonlinear_hunting_and_its_backend():
     assert families.supporting("nonlinear-hunting") == list(FAMILIES.values())
-    assert FAMILIES["three-piece-freight"].nonlinear is families.WAGON_HUNTING
-    assert sorted(ASSEMBLED) == ["generic-truck", "locomotive", "three-piece-freight-car"]
+    rigid, side_frames = FAMILIES["three-piece-freight"].configurations
+    assert rigid.nonlinear is families.WAGON_HUNTING
+    assert side_frames.nonlinear is families.ASSEMBLED_HUNTING
+    assert sorted(ASSEMBLED) == ["freight-three-piece", "locomotive-4axle",
+                                 "mit-conventional-new"]
     assert "yes (assembled: continuation, ramp)" in families.capability_table()
     assert "yes (wagon: continuation, ramp)" in families.capability_table()
 
 
-@pytest.mark.parametrize("kind", ASSEMBLED)
-def test_simulate_runs_the_assembled_model_on_the_spec_s_own_geometry(kind):
-    spec = presets.load(FAMILIES[kind].example_preset)
+@pytest.mark.parametrize("preset", ASSEMBLED)
+def test_simulate_runs_the_assembled_model_on_the_spec_s_own_geometry(preset):
+    spec = presets.load(preset)
     assert spec_contact(spec).geometry == "table"  # every preset names a profile pair
     run = nonlinear.simulate(spec, speed=30.0, duration=1.0,
                              initial_lateral_displacement=0.002)
@@ -80,8 +83,9 @@ def test_the_assembled_bifurcation_diagram_runs_through_the_registry():
 def test_a_backend_without_continuation_names_the_missing_strategy(monkeypatch):
     ramp_only = replace(families.ASSEMBLED_HUNTING, strategies=frozenset({"ramp"}),
                         bifurcation_diagram=None)
-    monkeypatch.setitem(FAMILIES, "locomotive", replace(FAMILIES["locomotive"],
-                                                        nonlinear=ramp_only))
+    loco = FAMILIES["locomotive"]
+    monkeypatch.setitem(FAMILIES, "locomotive", replace(loco, configurations=(
+        replace(loco.configurations[0], nonlinear=ramp_only),)))
     with pytest.raises(UnsupportedStrategy, match=r"continuation.*'locomotive'.*ramp-down"):
         nonlinear.bifurcation_diagram(presets.load("locomotive-4axle"))
 

@@ -21,7 +21,7 @@ def _finished(live_server, response) -> dict:
 
 
 @pytest.mark.parametrize(("preset", "kind", "wheelsets"), [
-    ("locomotive-6axle", "locomotive", 3), ("freight-three-piece", "three-piece-freight-car", 2),
+    ("locomotive-6axle", "locomotive", 3), ("freight-three-piece", "three-piece-freight", 2),
     ("indian-freight-empty", "three-piece-freight", 2)])
 def test_assembled_family_curves_through_the_service(live_server, preset, kind, wheelsets):
     response = live_server.client.post("/analyses/curving", json={
@@ -33,7 +33,7 @@ def test_assembled_family_curves_through_the_service(live_server, preset, kind, 
     assert 0 < result["flanging_wheel_work"] <= result["total_work"]
     assert front["wheels"][0]["l_over_v"] > 0
     lead = front["wheelsets"][0]["angle_of_attack"]
-    if kind == "three-piece-freight":
+    if preset == "indian-freight-empty":
         # the wagon's soft primary yaw steers its wheelsets: the lead is near radial
         # (docs/validation.md, "Curving of the assembled vehicle model"), well below b/R
         assert abs(lead) < 1e-3

@@ -23,17 +23,63 @@ from solver.stability.result import ModelName
 ROOT = Path(__file__).resolve().parents[2]
 
 
+CONFIGURATIONS = [(f, c) for f in FAMILIES.values() for c in f.configurations]
+
+
+def with_configuration(family: families.Family, **changes) -> families.Family:
+    """``family`` with its only configuration changed (the tests' way of taking an
+    analysis or a backend away)."""
+    (configuration,) = family.configurations
+    return replace(family, configurations=(replace(configuration, **changes),))
+
+
 def test_spec_class_and_the_http_union_are_the_registry():
-    assert {kind: spec_class({"kind": kind}) for kind in FAMILIES} == {
-        kind: f.spec_class for kind, f in FAMILIES.items()}
-    assert spec_class({}) is FAMILIES[families.DEFAULT_KIND].spec_class
-    assert set(FAMILIES) == FAMILY_TAGS
-    assert set(typing.get_args(families.Vehicle)) == {f.spec_class for f in FAMILIES.values()}
-    for f in FAMILIES.values():
-        spec = VehicleInput(preset=f.example_preset).resolve()
-        assert type(spec) is f.spec_class and families.family_of(spec) is f
+    assert {f.tag(c): spec_class({"kind": f.kind, **({f.discriminator: c.name}
+                                                     if f.discriminator else {})})
+            for f, c in CONFIGURATIONS} == {f.tag(c): c.spec_class for f, c in CONFIGURATIONS}
+    assert spec_class({}) is FAMILIES[families.DEFAULT_KIND].configurations[0].spec_class
+    assert {f.tag(c) for f, c in CONFIGURATIONS} == FAMILY_TAGS
+    assert set(typing.get_args(families.Vehicle)) == {c.spec_class for _, c in CONFIGURATIONS}
+    for f, c in CONFIGURATIONS:
+        spec = VehicleInput(preset=c.example_preset).resolve()
+        assert type(spec) is c.spec_class and families.family_of(spec) is f
+        assert families.configuration_of(spec) is c
         parsed = VehicleInput.model_validate({"spec": spec.model_dump()}).resolve()
-        assert type(parsed) is f.spec_class
+        assert type(parsed) is c.spec_class
+
+
+def test_the_three_piece_kinds_are_one_family_and_its_spec_without_a_frame_is_rigid():
+    """Issue 25: the Kanoje wagon and Garg's car are the rigid-frame and side-frame
+    configurations of one kind; a spec of the kind without ``truck_frame`` (the wagon's
+    form before the merge) is the rigid-frame one."""
+    wagon, car = presets.load("indian-freight-empty"), presets.load("freight-three-piece")
+    assert wagon.kind == car.kind == "three-piece-freight"
+    assert (wagon.truck_frame, car.truck_frame) == ("rigid", "side-frames")
+    before = {k: v for k, v in wagon.model_dump().items() if k != "truck_frame"}
+    assert spec_class(before).parse(before) == wagon
+    assert VehicleInput.model_validate({"spec": before}).resolve() == wagon
+
+
+def test_the_former_kind_is_read_as_the_side_frame_configuration_with_a_warning():
+    """``three-piece-freight-car`` (before the merge) stays readable for one release:
+    files, stored specs and requests of it are parsed into the new form, with a
+    DeprecatedKindWarning."""
+    car = presets.load("freight-three-piece")
+    old = {**{k: v for k, v in car.model_dump().items() if k != "truck_frame"},
+           "kind": "three-piece-freight-car"}
+    with pytest.warns(families.DeprecatedKindWarning, match="three-piece-freight-car.*2027"):
+        assert spec_class(old).parse(old) == car
+    with pytest.warns(families.DeprecatedKindWarning):
+        assert VehicleInput.model_validate({"spec": old}).resolve() == car
+    assert families.family("three-piece-freight-car") is FAMILIES["three-piece-freight"]
+
+
+def test_a_model_of_the_other_configuration_is_refused_naming_both():
+    with pytest.raises(ValueError, match=r"'freight25' does not analyse.*truck_frame "
+                                         r"'rigid'.*use 'wagon42'"):
+        stability.resolve_model(presets.load("indian-freight-empty"), "freight25")
+    with pytest.raises(ValueError, match=r"'wagon42' does not analyse.*'side-frames'"):
+        stability.build_model(presets.load("freight-three-piece"), "wagon42")
 
 
 def test_an_unknown_kind_is_refused_with_the_registry_s_kinds():
@@ -49,37 +95,44 @@ def test_the_static_model_names_are_the_registry_s():
     assert sorted(m.value for m in Model) == sorted(families.linear_model_names())
 
 
-@pytest.mark.parametrize("kind", list(FAMILIES))
-def test_every_linear_model_of_every_family_builds(kind):
-    family = FAMILIES[kind]
-    spec = presets.load(family.example_preset)
-    for name in family.linear_models:
-        if family.fits(spec, name) is None:
+@pytest.mark.parametrize(("family", "configuration"), CONFIGURATIONS,
+                         ids=[f.tag(c) for f, c in CONFIGURATIONS])
+def test_every_linear_model_of_every_configuration_builds(family, configuration):
+    spec = presets.load(configuration.example_preset)
+    for name in configuration.linear_models:
+        if configuration.fits(spec, name) is None:
             assert stability.build_model(spec, name).size > 0
         else:
             with pytest.raises(ValueError, match=name):
                 stability.resolve_model(spec, name)
-    assert stability.resolve_model(spec, None) == family.default_model_for(spec)
+    assert stability.resolve_model(spec, None) == configuration.default_model_for(spec)
 
 
-def test_an_unsupported_analysis_names_the_family_and_the_analysis(monkeypatch):
-    """Every family curves (issue 26), so the wagon's curving is taken away here to see the
-    refusal a family without an analysis gets."""
+def test_an_unsupported_analysis_names_the_family_the_configuration_and_the_analysis(
+        monkeypatch):
+    """Every configuration curves (issue 26), so the wagon's curving is taken away here to
+    see the refusal a configuration without an analysis gets; Garg's car, the other
+    configuration of the family, still curves and is named among those that do."""
     family = FAMILIES["three-piece-freight"]
-    monkeypatch.setitem(FAMILIES, "three-piece-freight",
-                        replace(family, analyses=family.analyses - {"curving"}))
+    rigid, side_frames = family.configurations
+    monkeypatch.setitem(FAMILIES, "three-piece-freight", replace(family, configurations=(
+        replace(rigid, analyses=rigid.analyses - {"curving"}), side_frames)))
     wagon = presets.load("indian-freight-empty")
     with pytest.raises(UnsupportedAnalysis) as caught:
         families.require(wagon, "curving")
     error = caught.value
     assert isinstance(error, SpecError) and isinstance(error, ValueError)
     assert error.errors[0][0] == "kind"
-    for words in ("'three-piece-freight'", "steady-state curving", "generic-truck",
-                  "mit-conventional-new", "locomotive-4axle", "freight-three-piece"):
+    for words in ("steady-state curving is not available for the three-piece freight car "
+                  "family (kind 'three-piece-freight'; truck_frame 'rigid'",
+                  "generic-truck", "mit-conventional-new", "locomotive-4axle",
+                  "truck_frame 'side-frames'", "freight-three-piece"):
         assert words in error.message
     with pytest.raises(InvalidInput) as refused:
         check_spec_family("curving", "linear", wagon)
     assert refused.value.errors == [("preset", error.message)]
+    assert families.require(presets.load("freight-three-piece"), "curving") is side_frames
+    assert "curving" in FAMILIES["three-piece-freight"].analyses
 
 
 def test_the_checks_follow_the_registry(monkeypatch):
@@ -87,11 +140,10 @@ def test_the_checks_follow_the_registry(monkeypatch):
     service's, the command line's and ``solver.nonlinear``'s checks follow (they hold no
     list of their own)."""
     truck, loco = FAMILIES["generic-truck"], FAMILIES["locomotive"]
-    monkeypatch.setitem(FAMILIES, "generic-truck",
-                        replace(truck, analyses=truck.analyses - {"curving"}))
-    monkeypatch.setitem(FAMILIES, "locomotive",
-                        replace(loco, analyses=loco.analyses - {"nonlinear-hunting"},
-                                nonlinear=None))
+    monkeypatch.setitem(FAMILIES, "generic-truck", with_configuration(
+        truck, analyses=truck.analyses - {"curving"}))
+    monkeypatch.setitem(FAMILIES, "locomotive", with_configuration(
+        loco, analyses=loco.analyses - {"nonlinear-hunting"}, nonlinear=None))
     mit = presets.load("mit-conventional-new")
     with pytest.raises(InvalidInput) as refused:
         check_spec_family("curving", "linear", mit)
@@ -120,12 +172,22 @@ def test_the_checks_follow_the_registry(monkeypatch):
     assert "nonlinear-hunting: no" in _table_row(families.capability_table(), "locomotive")
 
 
-def test_a_family_needs_a_nonlinear_backend_for_nonlinear_hunting_and_only_it():
-    wagon = FAMILIES["three-piece-freight"]
+def test_a_configuration_needs_a_nonlinear_backend_for_nonlinear_hunting_and_only_it():
+    wagon = FAMILIES["three-piece-freight"].configurations[0]
     with pytest.raises(ValueError, match="nonlinear backend"):
         replace(wagon, nonlinear=None)
     with pytest.raises(ValueError, match="nonlinear backend"):
-        replace(FAMILIES["locomotive"], analyses=frozenset({"linear-stability"}))
+        with_configuration(FAMILIES["locomotive"], analyses=frozenset({"linear-stability"}))
+
+
+def test_a_family_of_several_configurations_names_them_by_a_discriminator():
+    three_piece = FAMILIES["three-piece-freight"]
+    with pytest.raises(ValueError, match="discriminator"):
+        replace(three_piece, discriminator=None)
+    with pytest.raises(ValueError, match="uniquely"):
+        replace(three_piece, configurations=three_piece.configurations[:1] * 2)
+    with pytest.raises(ValueError, match="former kind"):
+        replace(three_piece, former_kinds={"three-piece-freight-car": "bogie"})
 
 
 def _table_row(table: str, kind: str) -> str:

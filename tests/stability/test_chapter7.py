@@ -12,6 +12,7 @@ from solver import presets, stability
 from solver.mechanics.assembly import WheelsetForceBlocks
 from solver.mechanics.system import LinearSystem
 from solver.nonlinear import linear_critical_speed
+from solver.spec.three_piece import ThreePieceFreightCarSpec
 from solver.stability import build_model
 from solver.stability.critical_speed import SpeedGrid, scan
 from solver.stability.modal import damping_ratios, eigenvalues, least_damped
@@ -118,7 +119,7 @@ def test_null_space_of_the_suspension_is_the_free_rigid_motions(spec):
     """Without creep and gravitational stiffness, K has exactly two free motions: uniform
     lateral and rigid yaw. The freight car's flat centre plate has no yaw stiffness (friction
     only), which frees each truck's yaw; with a yaw stiffness it has the two."""
-    if spec.kind == "three-piece-freight-car":
+    if isinstance(spec, ThreePieceFreightCarSpec):
         assert _free_motions(spec)[1] == 4
         spec = spec.with_overrides({"secondary.yaw_stiffness": "1e5 N*m/rad"})
     bare, count = _free_motions(spec)
