@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
 import typer
 
 from solver import presets
+from solver.families import DeprecatedKindWarning
 from solver.spec import SpecError, SpecModel, spec_class
 
 if TYPE_CHECKING:  # app.vehicles is the service's; the command line needs only the type
@@ -41,13 +43,28 @@ def _number_or_text(value: str) -> Any:
         return value
 
 
+def _parse_file(path: Path, data: dict[str, Any]) -> SpecModel:
+    """The spec of a JSON file; a former kind (``solver.families.current_form``) is read
+    in the new form with one line on stderr saying so."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", DeprecatedKindWarning)
+        spec = spec_class(data).parse(data)
+    for warning in caught:
+        if issubclass(warning.category, DeprecatedKindWarning):
+            typer.echo(f"{path}: {warning.message}", err=True)
+        else:
+            warnings.warn_explicit(warning.message, warning.category, warning.filename,
+                                   warning.lineno)
+    return spec
+
+
 def load_spec(source: str, assignments: list[str]) -> Vehicle:
     """A preset name or a JSON spec file, with ``--set`` overrides applied and validated."""
     try:
         path = Path(source)
         if path.suffix == ".json" or path.is_file():
             data = json.loads(path.read_text())
-            spec: SpecModel = spec_class(data).parse(data)
+            spec: SpecModel = _parse_file(path, data)
         else:
             spec = presets.load(source)
         spec = spec.with_overrides(parse_assignments(assignments))
