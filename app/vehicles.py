@@ -31,26 +31,41 @@ Override = float | str
 OptionsT = TypeVar("OptionsT")
 
 
-def _tag(value: Any) -> str:
+def _tag(value: Any) -> str | None:
     """The union tag of a spec (a dict on input, a model on output): its family's kind and
     configuration (``solver.families``; a former kind is read as the configuration it was
-    merged into, a missing kind as the default family)."""
-    if isinstance(value, dict):
-        found, configuration = families.configuration_for(value)
-        if families.is_former_form(value) or value.get("kind", found.kind) == found.kind:
-            return found.tag(configuration)
-        return str(value["kind"])  # unknown: the discriminator's error names the kinds
-    return families.family_of(value).tag(families.configuration_of(value))
+    merged into, a missing kind as the default family, a missing discriminator as the
+    first configuration); None for an unknown kind or configuration, which the union
+    refuses with :data:`KIND_RULE`."""
+    if not isinstance(value, dict):
+        return families.family_of(value).tag(families.configuration_of(value))
+    found, configuration = families.configuration_for(value)
+    if families.is_former_form(value):
+        return found.tag(configuration)
+    if value.get("kind", found.kind) != found.kind:
+        return None
+    if found.discriminator and value.get(found.discriminator,
+                                         configuration.name) != configuration.name:
+        return None
+    return found.tag(configuration)
 
 
 FAMILY_TAGS = frozenset(f.tag(c) for f in FAMILIES.values() for c in f.configurations)
 """The tags of the members of ``VehicleFamily``, one per configuration of each family
 (validation errors carry the tag after ``spec`` in their location)."""
 
-KIND_RULE = "kind must be one of " + ", ".join(
-    f"{f.kind} ({f.title}{', the default' if f.kind == families.DEFAULT_KIND else ''})"
-    for f in FAMILIES.values())
-"""The 422 message of an unknown ``kind``."""
+
+def _kind_words(f: families.Family) -> str:
+    """'<kind> (<title>[, the default][; <discriminator> <name>, the default, or ...])'."""
+    names = [f"{c.name}{', the default,' if i == 0 else ''}"
+             for i, c in enumerate(f.configurations)]
+    which = f"; {f.discriminator} {' or '.join(names)}" if f.discriminator else ""
+    return (f"{f.kind} ({f.title}{', the default' if f.kind == families.DEFAULT_KIND else ''}"
+            f"{which})")
+
+
+KIND_RULE = "kind must be one of " + ", ".join(_kind_words(f) for f in FAMILIES.values())
+"""The 422 message of an unknown ``kind`` or configuration."""
 
 if TYPE_CHECKING:
     VehicleFamily = Vehicle

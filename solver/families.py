@@ -9,9 +9,8 @@ needs to know reads it from here: ``solver.spec.spec_class``, ``stability.analyz
 ``critical_speed`` and ``bifurcation_diagram`` (through :func:`nonlinear_backend`), the HTTP
 vehicle union and its checks (``app/vehicles.py``), the command line's checks and the
 capability table of docs/api.md (:func:`capability_table`). Adding a family is one
-:class:`Family` entry below;
-a kind that was merged into a family stays readable for one release through the family's
-``former_kinds`` (:func:`current_form`).
+:class:`Family` entry below; a kind that was merged into a family stays readable for one
+release through the family's ``former_kinds`` (:func:`current_form`).
 
 The linear-model builders and the nonlinear backends import their model modules when
 called, so looking a family up imports no model and nothing registers itself as a side
@@ -138,7 +137,7 @@ class Configuration:
     name: str | None
     """The value of the family's discriminator field that selects it (None: the only one)."""
     title: str
-    """The configuration in words, e.g. 'rigid truck frames (Kanoje wagon)'."""
+    """The configuration in words, e.g. 'rigid truck frames, Kanoje wagon'."""
     source: str
     """Where its models come from (seed section or paper)."""
     spec_class: type[SpecModel]
@@ -216,6 +215,12 @@ class Family:
                              "by a discriminator field, a single one has neither")
         if not set(self.former_kinds.values()) <= set(names):
             raise ValueError(f"{self.kind}: a former kind must name one of its configurations")
+        for c in self.configurations:
+            fields = c.spec_class.model_fields
+            if fields["kind"].default != self.kind or (
+                    self.discriminator and fields[self.discriminator].default != c.name):
+                raise ValueError(f"{self.kind}: {c.spec_class.__name__} must default to "
+                                 f"its family's kind and its configuration's name")
 
     @property
     def analyses(self) -> frozenset[Analysis]:

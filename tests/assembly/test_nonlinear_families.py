@@ -19,6 +19,7 @@ from solver.nonlinear import simulation
 from solver.nonlinear.options import NonlinearOptions
 from solver.studies.evaluate import evaluate
 from solver.studies.options import StudyOptions
+from tests.registry import changed
 
 SHORT = NonlinearOptions(method="nonlinear", duration=2.0, settle=4.0)
 """A cheap ramp (short runs place the critical speed a little low: only its existence and
@@ -83,9 +84,8 @@ def test_the_assembled_bifurcation_diagram_runs_through_the_registry():
 def test_a_backend_without_continuation_names_the_missing_strategy(monkeypatch):
     ramp_only = replace(families.ASSEMBLED_HUNTING, strategies=frozenset({"ramp"}),
                         bifurcation_diagram=None)
-    loco = FAMILIES["locomotive"]
-    monkeypatch.setitem(FAMILIES, "locomotive", replace(loco, configurations=(
-        replace(loco.configurations[0], nonlinear=ramp_only),)))
+    monkeypatch.setitem(FAMILIES, "locomotive", changed(FAMILIES["locomotive"],
+                                                        nonlinear=ramp_only))
     with pytest.raises(UnsupportedStrategy, match=r"continuation.*'locomotive'.*ramp-down"):
         nonlinear.bifurcation_diagram(presets.load("locomotive-4axle"))
 

@@ -2,7 +2,6 @@
 
 import json
 import re
-from dataclasses import replace
 
 import pytest
 from typer.testing import CliRunner
@@ -11,6 +10,7 @@ import solver.nonlinear
 from app.cli import cli
 from solver.families import FAMILIES
 from solver.nonlinear import BifurcationDiagram, BranchPoint, NonlinearCriticalSpeed
+from tests.registry import changed
 
 
 def test_hunting_json_and_plot(tmp_path):
@@ -27,7 +27,7 @@ def test_hunting_json_and_plot(tmp_path):
 def test_hunting_rejects_a_family_without_nonlinear_hunting(monkeypatch):
     """Every family has nonlinear hunting: the generic truck's is taken away here."""
     truck = FAMILIES["generic-truck"]
-    monkeypatch.setitem(FAMILIES, "generic-truck", replace(
+    monkeypatch.setitem(FAMILIES, "generic-truck", changed(
         truck, analyses=truck.analyses - {"nonlinear-hunting"}, nonlinear=None))
     result = CliRunner().invoke(cli, ["hunting", "mit-conventional-new"])
     assert result.exit_code != 0

@@ -19,18 +19,12 @@ from solver import families, presets, stability
 from solver.families import FAMILIES, UnsupportedAnalysis
 from solver.spec import SpecError, spec_class
 from solver.stability.result import ModelName
+from tests.registry import changed
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 CONFIGURATIONS = [(f, c) for f in FAMILIES.values() for c in f.configurations]
-
-
-def with_configuration(family: families.Family, **changes) -> families.Family:
-    """``family`` with its only configuration changed (the tests' way of taking an
-    analysis or a backend away)."""
-    (configuration,) = family.configurations
-    return replace(family, configurations=(replace(configuration, **changes),))
 
 
 def test_spec_class_and_the_http_union_are_the_registry():
@@ -115,8 +109,8 @@ def test_an_unsupported_analysis_names_the_family_the_configuration_and_the_anal
     configuration of the family, still curves and is named among those that do."""
     family = FAMILIES["three-piece-freight"]
     rigid, side_frames = family.configurations
-    monkeypatch.setitem(FAMILIES, "three-piece-freight", replace(family, configurations=(
-        replace(rigid, analyses=rigid.analyses - {"curving"}), side_frames)))
+    monkeypatch.setitem(FAMILIES, "three-piece-freight", changed(
+        family, "rigid", analyses=rigid.analyses - {"curving"}))
     wagon = presets.load("indian-freight-empty")
     with pytest.raises(UnsupportedAnalysis) as caught:
         families.require(wagon, "curving")
@@ -140,9 +134,9 @@ def test_the_checks_follow_the_registry(monkeypatch):
     service's, the command line's and ``solver.nonlinear``'s checks follow (they hold no
     list of their own)."""
     truck, loco = FAMILIES["generic-truck"], FAMILIES["locomotive"]
-    monkeypatch.setitem(FAMILIES, "generic-truck", with_configuration(
+    monkeypatch.setitem(FAMILIES, "generic-truck", changed(
         truck, analyses=truck.analyses - {"curving"}))
-    monkeypatch.setitem(FAMILIES, "locomotive", with_configuration(
+    monkeypatch.setitem(FAMILIES, "locomotive", changed(
         loco, analyses=loco.analyses - {"nonlinear-hunting"}, nonlinear=None))
     mit = presets.load("mit-conventional-new")
     with pytest.raises(InvalidInput) as refused:
@@ -177,7 +171,7 @@ def test_a_configuration_needs_a_nonlinear_backend_for_nonlinear_hunting_and_onl
     with pytest.raises(ValueError, match="nonlinear backend"):
         replace(wagon, nonlinear=None)
     with pytest.raises(ValueError, match="nonlinear backend"):
-        with_configuration(FAMILIES["locomotive"], analyses=frozenset({"linear-stability"}))
+        changed(FAMILIES["locomotive"], analyses=frozenset({"linear-stability"}))
 
 
 def test_a_family_of_several_configurations_names_them_by_a_discriminator():
@@ -188,6 +182,10 @@ def test_a_family_of_several_configurations_names_them_by_a_discriminator():
         replace(three_piece, configurations=three_piece.configurations[:1] * 2)
     with pytest.raises(ValueError, match="former kind"):
         replace(three_piece, former_kinds={"three-piece-freight-car": "bogie"})
+    rigid, side_frames = three_piece.configurations
+    with pytest.raises(ValueError, match="must default to its family's kind"):
+        replace(three_piece, configurations=(replace(rigid, name="side-frames"),
+                                             replace(side_frames, name="rigid")))
 
 
 def _table_row(table: str, kind: str) -> str:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import importlib
 import inspect
-from dataclasses import replace
 
 import pytest
 
@@ -13,6 +12,7 @@ from solver import nonlinear, presets, stability
 from solver.families import FAMILIES, UnsupportedAnalysis
 from solver.nonlinear.options import DEFAULT_OPTIONS, NonlinearOptions
 from solver.stability.options import LinearOptions
+from tests.registry import changed
 
 CRITICAL_SPEED = importlib.import_module("solver.nonlinear.critical_speed")
 
@@ -44,7 +44,7 @@ def test_nonlinear_hunting_of_a_family_without_it_is_the_registry_s_error(call, 
     """Was ``AttributeError: 'WheelRail' object has no attribute 'two_zone_profile'``
     (every family has nonlinear hunting now: the generic truck's is taken away here)."""
     truck = FAMILIES["generic-truck"]
-    monkeypatch.setitem(FAMILIES, "generic-truck", replace(
+    monkeypatch.setitem(FAMILIES, "generic-truck", changed(
         truck, analyses=truck.analyses - {"nonlinear-hunting"}, nonlinear=None))
     with pytest.raises(UnsupportedAnalysis, match=r"MIT generic truck.*indian-freight-empty"):
         call(presets.load("mit-conventional-new"))

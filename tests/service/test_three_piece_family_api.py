@@ -1,7 +1,8 @@
-"""The former kind ``three-piece-freight-car`` (issue 25: now the side-frame configuration of
-``three-piece-freight``) through the service for one release: requests of it are read in
-the new form and answered with ``Deprecation``/``Sunset``, and analyses stored with it
-before the merge still load and run in a worker."""
+"""The three-piece family through the service (issue 25): a bad spec gets the errors of its
+own configuration; the former kind ``three-piece-freight-car`` (now the side-frame
+configuration of ``three-piece-freight``) is read in the new form for one release and
+answered with ``Deprecation``/``Sunset``, and analyses stored with it before the merge still
+load and run in a worker."""
 
 from __future__ import annotations
 
@@ -38,6 +39,31 @@ def client(tmp_path_factory):
     upgrade(url)
     with TestClient(create_app(Settings(database_url=url))) as client:
         yield client
+
+
+@pytest.mark.parametrize(("truck_frame", "own", "other"), [
+    ("side-frames", "spec.side_frame", "spec.rail"), (None, "spec.rail", "spec.side_frame")])
+def test_a_bad_spec_gets_the_errors_of_its_own_configuration_only(client, truck_frame, own,
+                                                                  other):
+    """Chosen by kind and truck_frame (absent: rigid), without the union's tag in the
+    field paths."""
+    spec = {"kind": "three-piece-freight", **({"truck_frame": truck_frame} if truck_frame
+                                              else {})}
+    answer = client.post("/analyses/stability", json={"spec": spec})
+    assert answer.status_code == 422, answer.text
+    fields = [e["field"] for e in answer.json()["errors"]]
+    assert own in fields and other not in fields
+    assert all(f.startswith("spec.") and "three-piece-freight" not in f for f in fields)
+
+
+def test_an_unknown_truck_frame_is_refused_with_the_family_s_configurations(client):
+    answer = client.post("/analyses/stability", json={
+        "spec": {"kind": "three-piece-freight", "truck_frame": "bogie"}})
+    assert answer.status_code == 422, answer.text
+    (error,) = answer.json()["errors"]
+    assert error["field"] == "spec"
+    assert "three-piece-freight (three-piece freight car; truck_frame rigid, the default, " \
+           "or side-frames)" in error["message"]
 
 
 @pytest.mark.parametrize(("path", "body"), [
