@@ -1,8 +1,8 @@
 """The three-piece family through the service (issue 25): a bad spec gets the errors of its
 own configuration; the former kind ``three-piece-freight-car`` (now the side-frame
 configuration of ``three-piece-freight``) is read in the new form for one release and
-answered with ``Deprecation``/``Sunset``, and analyses stored with it before the merge still
-load and run in a worker."""
+answered with ``Deprecation``/``Sunset``, and analyses and studies stored with it before the
+merge still load and run in a worker."""
 
 from __future__ import annotations
 
@@ -21,7 +21,10 @@ from app.deprecation import DEPRECATED_SINCE, FORMER_KIND_SINCE, SUNSET
 from app.main import create_app
 from app.queue import jobs
 from app.settings import Settings
+from app.studies import tasks as study_tasks
+from app.studies.tasks import ChunkInputs
 from solver import families, presets
+from solver.studies.options import StudyOptions
 
 pytestmark = pytest.mark.filterwarnings("ignore::solver.families.DeprecatedKindWarning")
 
@@ -109,3 +112,14 @@ def test_a_stored_analysis_of_the_former_kind_runs(tmp_path: Path):
         assert result["model"] == "freight25" and result["critical_speed"] > 5
     finally:
         db.dispose()
+
+
+def test_a_stored_study_chunk_of_the_former_kind_computes_the_same_points():
+    """A study stored before the merge keeps its base spec as it was; its chunks read it
+    as the side-frame configuration (``app.studies.tasks.compute_chunk``)."""
+    options = StudyOptions().model_dump(mode="json")
+    points = [{"secondary.warp_stiffness": 2e5}, {"secondary.warp_stiffness": 2e7}]
+    with pytest.warns(families.DeprecatedKindWarning):
+        old = study_tasks.compute_chunk(ChunkInputs("stability", OLD, options, points))
+    new = study_tasks.compute_chunk(ChunkInputs("stability", NEW, options, points))
+    assert old == new and all(row["error"] is None for row in old)
