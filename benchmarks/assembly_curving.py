@@ -16,7 +16,8 @@ from collections.abc import Callable
 from benchmarks.timing import interleaved_medians
 from solver import presets
 from solver.assembly import locomotive, mit, three_piece, wagon
-from solver.assembly.curving import AssembledCurving, Breakaway, load_shift, profile_contact
+from solver.assembly.curving import AssembledCurving, load_shift, profile_contact
+from solver.assembly.elements import Breakaway
 from solver.assembly.model import VehicleModel
 from solver.curving.analysis import contact_model
 from solver.curving.track import curve

@@ -4,7 +4,8 @@
   attachment points with small-rotation kinematics;
 - ``elements``: spring/damper pairs on deflections (point-to-point along x, y, z;
   rotational; the MIT steering linkages with their geometric offsets; the carbody's
-  gravity roll term) and the per-wheelset linear wheel/rail contact;
+  gravity roll term), Coulomb elements (a stick stiffness in series with a slider) and
+  clearances (a gap, a stop past it), and the per-wheelset linear wheel/rail contact;
 - ``model``: ``VehicleModel``, the generalised forces Q(q, q', V) and their exact
   Jacobian as a ``LinearSystem`` for the linear analyses;
 - ``suspension``: the axlebox pair and secondary suspension several families share;
@@ -16,6 +17,9 @@
 
 from solver.assembly.bodies import Body, Point, ground
 from solver.assembly.elements import (
+    Breakaway,
+    Clearance,
+    Coulomb,
     Deflection,
     SpringDamper,
     WheelRailContact,
@@ -30,6 +34,9 @@ from solver.assembly.model import VehicleModel
 
 __all__ = [
     "Body",
+    "Breakaway",
+    "Clearance",
+    "Coulomb",
     "Deflection",
     "Point",
     "SpringDamper",

@@ -11,19 +11,23 @@ convention: curving to the right for κ > 0, the left rail outer):
 each wheelset's radial yaw relative to its frame, -κ a_x, is the difference of two such
 terms). The equilibrium of every coordinate and every wheelset's contact unknowns
 (``solver.curving.wheelset``: wheel loads, flange shares, spin, rails) is
-    -K (q + κ g - q_m) + Σ_breakaway + Q_contact(q, c; κ) + Q_unbalanced = 0,
+    -K (q + κ g - q_m) + Σ_nonlinear + Q_contact(q, c; κ) + Q_unbalanced = 0,
     r_w(q, c; κ) = 0 per wheelset,
 with K the assembled linear elements (their steering offsets included), q_m the resting
 offsets of misaligned wheelsets (App. H-8, H-9, Fig. H.8: the suspension sees a wheelset's
-displacement less its misalignment, the contact the displacement itself), the breakaway
-elements of :class:`Breakaway` (a spring whose force is limited to ±T_b, MIT Fig. H.7),
-the wheel/rail force and yaw moment of each wheelset from its contact table and creep law
-(App. F, G: ``solver.curving.wheelset``, flanging through the table's contact-mode
-condition) and the unbalanced lateral force m·g·φ_d at each body's c.g. The Jacobian is
-exact (the contact blocks from ``solver.curving.tangents``); residual and Jacobian are one
-compiled call (``solver.assembly.curving_kernel``), and so is Newton's method with the App.
-H step cap on the wheelsets and line search; scipy's MINPACK hybrj on the same Jacobian as
-a fallback, continuation in curvature from tangent track (``solver.curving.truck``'s
+displacement less its misalignment, the contact the displacement itself), the nonlinear
+elements of ``solver.assembly.elements`` at their state (Σ_nonlinear, each -eᵀ f(e·(q + κg
+- q_m))): a Coulomb element (k in series with a slider, force limited to ±F, MIT Fig.
+H.7's breakaway; a named spring turned into one by a :class:`Breakaway`) stuck or sliding
+as the curve is entered quasi-statically from tangent track, a clearance's stop engaged
+once its gap is closed (its inner stiffness is linear, in K), the wheel/rail force and yaw
+moment of each wheelset from its contact table and creep law (App. F, G:
+``solver.curving.wheelset``, flanging through the table's contact-mode condition) and the
+unbalanced lateral force m·g·φ_d at each body's c.g. The Jacobian is exact (the contact
+blocks from ``solver.curving.tangents``); residual and Jacobian are one compiled call
+(``solver.assembly.curving_kernel``), and so is Newton's method with the App. H step cap
+on the wheelsets and line search; scipy's MINPACK hybrj on the same Jacobian as a
+fallback, continuation in curvature from tangent track (``solver.curving.truck``'s
 scheme); iterates with a wheelset beyond its contact table are rejected.
 """
 
@@ -39,7 +43,15 @@ from numpy.typing import NDArray
 from scipy.optimize import root
 
 from solver.assembly.bodies import POSE
-from solver.assembly.curving_kernel import equations, newton, residuals
+from solver.assembly.curving_kernel import (
+    CLEARANCE,
+    COULOMB,
+    element_force,
+    equations,
+    newton,
+    residuals,
+)
+from solver.assembly.elements import Breakaway, Clearance, Coulomb, SpringDamper
 from solver.assembly.model import VehicleModel
 from solver.contact.tables import pair_constraints
 from solver.creep.compiled import law_index
@@ -76,13 +88,23 @@ in the same equilibria (to 1e-12 of the scaled unknowns) in 37 % fewer evaluatio
 the four whole-vehicle families (docs/benchmarks.md, "Assembled curving")."""
 
 
-@dataclass(frozen=True)
-class Breakaway:
-    """An element of the model whose force is limited to ±``limit`` (N or N·m): the
-    secondary yaw breakaway torque of MIT Fig. H.7, rounded over BREAKAWAY_SMOOTHING."""
+CLEARANCE_SMOOTHING = 1e-3
+"""Width of a clearance stop's rounded corner past the gap, relative to the gap
+(``solver.assembly.element_laws``: the stop touches only past the gap, exactly)."""
 
-    element: str
-    limit: float
+
+@dataclass(frozen=True)
+class ElementState:
+    """A nonlinear element at the equilibrium: its stretch s = e·(q + κg - q_m) (m or rad),
+    its force (the characteristic's, N or N·m, tension positive: k_0·s plus the stop's for a
+    clearance) and its state, ``stuck``/``sliding`` (Coulomb: |k·s| ≤ F or beyond) or
+    ``open``/``closed`` (clearance: |s| ≤ g or beyond)."""
+
+    name: str
+    kind: str
+    stretch: float
+    force: float
+    state: str
 
 
 @dataclass(frozen=True)
@@ -97,6 +119,8 @@ class CurvingState:
     power_balance_error: float
     unknowns: Array | None = None
     """The scaled unknowns of the equilibrium (a warm start for a neighbouring one)."""
+    elements: tuple[ElementState, ...] = ()
+    """The model's Coulomb and clearance elements, in the model's order."""
 
     @property
     def flanging_wheel_work(self) -> float:
@@ -149,7 +173,9 @@ def profile_contact(wheel: str, rail: str, axle_load: float, shift: float = 0.0,
 class AssembledCurving:
     """The curving equations of ``model`` on ``curve`` (``direction`` +1: curving right,
     as App. H; -1 the mirror curve); ``contact`` the wheelset contact model (the same for
-    every wheelset: table, creep law, wheel loads, drive torque); ``extra_forces``
+    every wheelset: table, creep law, wheel loads, drive torque); ``breakaways`` named
+    springs of the model turned into Coulomb elements (``VehicleModel.with_breakaways``);
+    ``extra_forces``
     generalised forces on named coordinates (N, N·m); ``misalignment`` resting offsets
     q_m of named coordinates (m, rad): the elements see q + κg - q_m, the contact q
     (App. H-8, H-9's wheelset misalignment when the coordinates are a wheelset's lateral
@@ -159,9 +185,9 @@ class AssembledCurving:
                  direction: int = 1, breakaways: Sequence[Breakaway] = (),
                  extra_forces: Mapping[str, float] | None = None,
                  misalignment: Mapping[str, float] | None = None):
-        self.model, self.contact, self.curve = model, contact, curve
+        self.model = model.with_breakaways(breakaways)
+        self.contact, self.curve = contact, curve
         self.curvature = direction / curve.radius
-        self.breakaways = {b.element: b.limit for b in breakaways}
         n, self.per = len(model.dofs), contact.unknowns
         self.n = n
         self.size = n + self.per * len(model.contacts)
@@ -188,20 +214,36 @@ class AssembledCurving:
         return g
 
     @cached_property
-    def _linear(self) -> tuple[Array, Array, Array, Array]:
-        """K of the linear elements; rows, stiffnesses and limits of the breakaways."""
-        springs = [e for e in self.model.elements if e.stiffness]
-        unknown = set(self.breakaways) - {e.name for e in springs}
-        if unknown:
-            raise ValueError(f"breakaway elements not in the model: {sorted(unknown)}")
-        linear = [e for e in springs if e.name not in self.breakaways]
-        limited = [e for e in springs if e.name in self.breakaways]
-        rows = self.model.rows([e.spring_deflection for e in linear])
-        stiffness = rows.T @ (np.array([e.stiffness for e in linear])[:, None] * rows)
-        limited_rows = self.model.rows([e.spring_deflection for e in limited]).reshape(
-            len(limited), self.n)
-        return (stiffness, limited_rows, np.array([e.stiffness for e in limited]),
-                np.array([self.breakaways[e.name] for e in limited]))
+    def _nonlinear(self) -> tuple[SpringDamper, ...]:
+        """The elements with a nonlinear part: Coulomb elements of finite limit, clearances
+        with a gap and a stop."""
+        return tuple(e for e in self.model.elements
+                     if (isinstance(e, Coulomb) and e.limit < np.inf)
+                     or (isinstance(e, Clearance) and e.gap > 0 and e.stop_stiffness > 0))
+
+    @cached_property
+    def _linear(self) -> tuple[Array, Array, NDArray[np.int64], Array, Array, Array]:
+        """K of the linear elements and parts (a clearance's inner stiffness); rows, type
+        codes, stiffnesses, limits and roundings of the nonlinear ones."""
+        nonlinear = {id(e) for e in self._nonlinear}
+        linear = [(e, e.stiffness if id(e) in nonlinear else e.linear_stiffness)
+                  for e in self.model.elements
+                  if not (isinstance(e, Coulomb) and id(e) in nonlinear)]
+        linear = [(e, k) for e, k in linear if k]
+        rows = self.model.rows([e.spring_deflection for e, _ in linear])
+        stiffness = rows.T @ (np.array([k for _, k in linear])[:, None] * rows)
+        elements = self._nonlinear
+        element_rows: Array = self.model.rows([e.spring_deflection for e in elements]
+                                              ).reshape(len(elements), self.n)
+        coulomb = [isinstance(e, Coulomb) for e in elements]
+        kinds = np.array([COULOMB if c else CLEARANCE for c in coulomb], dtype=np.int64)
+        k = np.array([e.stiffness if c else e.stop_stiffness  # type: ignore[attr-defined]
+                      for e, c in zip(elements, coulomb)])
+        limits = np.array([e.limit if c else e.gap  # type: ignore[attr-defined]
+                           for e, c in zip(elements, coulomb)])
+        widths: Array = np.where(kinds == COULOMB, BREAKAWAY_SMOOTHING * np.maximum(limits, 1.0),
+                          CLEARANCE_SMOOTHING * limits)
+        return stiffness, element_rows, kinds, k, limits, widths
 
     def _unbalanced(self, cant_deficiency: float) -> Array:
         """Generalised force of m_b·g·φ_d along y at each body's c.g."""
@@ -232,13 +274,13 @@ class AssembledCurving:
     @cached_property
     def _data(self) -> tuple[Any, ...]:
         """The fixed data of the compiled equations (``curving_kernel.FIELDS``)."""
-        stiffness, limited_rows, limited_k, limits = self._linear
+        stiffness, element_rows, kinds, k, limits, widths = self._linear
         lateral, yaw = (np.array(column, dtype=np.int64)
                         for column in zip(*self._wheelset_dofs))
         return (self._scales, self._rows, self._rows[:, None] * self._scales[None, :],
                 np.ascontiguousarray(stiffness), self.geometry, self._offset, self._external,
-                np.ascontiguousarray(limited_rows), limited_k, limits,
-                BREAKAWAY_SMOOTHING * np.maximum(limits, 1.0), lateral, yaw, self.per)
+                np.ascontiguousarray(element_rows), kinds, k, limits, widths, lateral, yaw,
+                self.per)
 
     def residual_and_jacobian(self, x: Array, curvature: float) -> tuple[Array, Array]:
         """Scaled residuals at scaled unknowns x and their exact Jacobian d/dx, one compiled
@@ -368,4 +410,29 @@ class AssembledCurving:
             continuation_steps=steps,
             power_balance_error=power_balance_error(wheelsets, self.curvature,
                                                     self.contact.drive_torque),
-            unknowns=x.copy())
+            unknowns=x.copy(), elements=self.element_states(u[:self.n]))
+
+    def element_states(self, q: Array) -> tuple[ElementState, ...]:
+        """Every Coulomb and clearance element of the model at track-relative coordinates
+        q: stretch, force (the rounded characteristic the equilibrium uses) and state."""
+        _, _, kinds, k, limits, widths = self._linear
+        absolute = q + self.curvature * self.geometry - self._offset
+        nonlinear = {e.name: i for i, e in enumerate(self._nonlinear)}
+        states = []
+        for element in self.model.elements:
+            if not isinstance(element, Coulomb | Clearance):
+                continue
+            stretch = float(self.model.rows([element.spring_deflection])[0] @ absolute)
+            i = nonlinear.get(element.name)
+            if isinstance(element, Coulomb):
+                force = (element.spring_force(stretch) if i is None else float(
+                    element_force(kinds[i], stretch, k[i], limits[i], widths[i])[0]))
+                state = "sliding" if element.sliding(stretch) else "stuck"
+                states.append(ElementState(element.name, "coulomb", stretch, force, state))
+                continue
+            force = element.linear_stiffness * stretch if i is None else (
+                element.stiffness * stretch
+                + float(element_force(kinds[i], stretch, k[i], limits[i], widths[i])[0]))
+            state = "closed" if element.gap == 0 or element.closed(stretch) else "open"
+            states.append(ElementState(element.name, "clearance", stretch, force, state))
+        return tuple(states)

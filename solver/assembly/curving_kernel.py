@@ -1,13 +1,24 @@
 """The assembled curving equations in one compiled call (``solver.assembly.curving``).
 
 :func:`equations` evaluates the scaled residuals of ``AssembledCurving`` and their exact
-Jacobian: -K(q + κg - q_m) + Q_unbalanced, the breakaway elements (force k·δ limited to ±T_b,
-rounded as ``solver.curving.smoothing.smooth_clip``), and every wheelset's contact outputs
-and block from the compiled wheelset routine of ``solver.curving.wheelset`` scattered onto
-its (y, ψ) and own unknowns (:func:`residuals`: the residuals alone); :func:`newton` is
-Newton's method on them with the lateral step cap and backtracking line search of
+Jacobian: -K(q + κg - q_m) + Q_unbalanced, the nonlinear elements by type code
+(:func:`element_force`), and every wheelset's contact outputs and block from the compiled
+wheelset routine of ``solver.curving.wheelset`` scattered onto its (y, ψ) and own unknowns
+(:func:`residuals`: the residuals alone); :func:`newton` is Newton's method on them with
+the lateral step cap and backtracking line search of
 ``solver.curving.truck_kernel.newton``, iterates off the contact table rejected. The fixed
 data travel as one tuple (:data:`FIELDS`).
+
+The nonlinear elements (``solver.assembly.elements``) by type code (an integer, not a
+function argument: numba would compile a kernel taking a function afresh in every process;
+``solver.assembly.nonlinear_kernel``):
+- :data:`COULOMB`: stick stiffness k in series with a slider of limit F entered
+  quasi-statically from s = 0, f = clip(k·s, -F, F) (MIT Fig. H.7), its corners rounded
+  over a force width as ``solver.curving.smoothing.smooth_clip`` (the App. H truck's
+  breakaway: the same rounding, so the reduction of ``solver.curving.truck`` stays exact);
+- :data:`CLEARANCE`: the stop of a clearance, f = k_s·(s - clip(s, -g, g)), with
+  ``solver.curving.smoothing.compact_ramp`` over a width past each end of the gap: exactly
+  zero while |s| ≤ g (the inner stiffness k_0 is linear and stays in K).
 """
 
 from __future__ import annotations
@@ -16,17 +27,40 @@ import numpy as np
 from numba import njit
 
 from solver.curving.contact import FIELDS as CONTACT_FIELDS
-from solver.curving.smoothing import smooth_clip, smooth_clip_slope
+from solver.curving.smoothing import (
+    compact_ramp,
+    compact_ramp_slope,
+    smooth_clip,
+    smooth_clip_slope,
+)
 from solver.curving.truck_kernel import _decreases
 from solver.curving.wheelset import _jacobian, _outputs
 
 FIELDS = ("scales", "rows", "jacobian_scales", "stiffness", "geometry", "offset", "external",
-          "limited_rows", "limited_stiffness", "limits", "widths", "wheelset_lateral",
-          "wheelset_yaw", "per")
+          "element_rows", "element_kinds", "element_stiffness", "element_limits",
+          "element_widths", "wheelset_lateral", "wheelset_yaw", "per")
 """Order of the data tuple: variable and equation scalings (and their outer product), K of
 the linear elements, g, the resting offsets q_m (misalignment), the unbalanced forces, the
-breakaway rows, stiffnesses, limits and roundings, the positions of each wheelset's y and ψ
-in q, and the number of contact unknowns per wheelset."""
+nonlinear elements' rows, type codes, stiffnesses, limits and roundings, the positions of
+each wheelset's y and ψ in q, and the number of contact unknowns per wheelset."""
+
+COULOMB, CLEARANCE = 0, 1
+"""Type codes of the nonlinear elements (module docstring)."""
+
+
+# Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
+@njit(cache=True)
+def element_force(kind, stretch, stiffness, limit, width):
+    """(f, df/ds) of the element of type ``kind`` at stretch s: ``stiffness`` k (Coulomb) or
+    k_s (clearance), ``limit`` F or g, ``width`` the rounding (module docstring)."""
+    if kind == COULOMB:
+        v = stiffness * stretch
+        return (smooth_clip(v, -limit, limit, width),
+                stiffness * smooth_clip_slope(v, -limit, limit, width))
+    return (stiffness * (compact_ramp(stretch - limit, width)
+                         - compact_ramp(-stretch - limit, width)),
+            stiffness * (compact_ramp_slope(stretch - limit, width)
+                         + compact_ramp_slope(-stretch - limit, width)))
 
 
 # Untyped on purpose: numba infers the argument types; @njit is untyped to mypy.
@@ -48,8 +82,9 @@ def residuals(kernel, data, x, curvature, residual):
 @njit(cache=True)
 def _evaluate(kernel, data, x, curvature, residual, jac, with_jacobian):
     """:func:`equations` (``with_jacobian``) or :func:`residuals`."""
-    (scales, rows, jacobian_scales, stiffness, geometry, offset, external, limited_rows,
-     limited_stiffness, limits, widths, wheelset_lateral, wheelset_yaw, per) = data
+    (scales, rows, jacobian_scales, stiffness, geometry, offset, external, element_rows,
+     element_kinds, element_stiffness, element_limits, element_widths, wheelset_lateral,
+     wheelset_yaw, per) = data
     n = stiffness.shape[0]
     u = x * scales
     absolute = u[:n] + curvature * geometry - offset
@@ -58,15 +93,13 @@ def _evaluate(kernel, data, x, curvature, residual, jac, with_jacobian):
     if with_jacobian:
         jac[:, :] = 0.0
         jac[:n, :n] = -stiffness
-    for e in range(limits.size):
-        row = limited_rows[e]
-        stretch = limited_stiffness[e] * (row @ absolute)
-        force = smooth_clip(stretch, -limits[e], limits[e], widths[e])
+    for e in range(element_kinds.size):
+        row = element_rows[e]
+        force, slope = element_force(element_kinds[e], row @ absolute, element_stiffness[e],
+                                       element_limits[e], element_widths[e])
         for i in range(n):
             residual[i] -= row[i] * force
         if with_jacobian:
-            slope = limited_stiffness[e] * smooth_clip_slope(stretch, -limits[e], limits[e],
-                                                             widths[e])
             for i in range(n):
                 for j in range(n):
                     jac[i, j] -= slope * row[i] * row[j]

@@ -13,10 +13,26 @@ offsets: the spring acts on δ - Δ with Δ the offset of the steering laws (2-1
 (D-5, D-14), while the damper acts on δ alone (D-2). Potential ½k(δ - Δ)² and dissipation
 ½c δ'² give the element's force -k(δ - Δ) along δ - Δ and -c δ' along δ; its linear
 matrices are K += k·eeᵀ and C += c·dd ᵀ with e, d the rows of δ - Δ and δ over q.
+
+Two nonlinear characteristics are spring/damper pairs too, so that the linear analyses take
+them at their linearisation about centred running (δ = 0) with nothing else to know:
+- :class:`Coulomb`, a stick stiffness k in series with a Coulomb slider of limit F (an
+  elastic-perfectly-plastic element; MIT Fig. H.7's secondary yaw breakaway, a centre plate,
+  friction wedges), with a parallel damper c. Entered quasi-statically from δ = 0 (a curve
+  entered from tangent track) its force is k·δ clipped to ±F: stuck while |k·δ| ≤ F,
+  sliding at ±F beyond. Linearised at centred running it is stuck: k and c, where c is the
+  spec's equivalent viscous damping of the friction, c_eq = 4F/(πAω)
+  (``solver.mechanics.friction``), so the linear models' critical speeds are those of the
+  spring k and damper c_eq they had before the element had a limit.
+- :class:`Clearance`, an inner stiffness k_0 with a gap ±g past which a stop of stiffness
+  k_s engages (a bump stop, an axle's lateral play): force k_0·δ + k_s·(δ - clip(δ, -g, g)).
+  Linearised at centred running the gap is open (g > 0): k_0 alone (with g = 0 the stop
+  is engaged from the start: k_0 + k_s).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -97,6 +113,76 @@ class SpringDamper:
     @property
     def spring_deflection(self) -> Deflection:
         return self.deflection - self.offset if self.offset.terms else self.deflection
+
+    @property
+    def linear_stiffness(self) -> float:
+        """Slope of the spring force at centred running, δ - Δ = 0 (the linear models')."""
+        return self.stiffness
+
+    def spring_force(self, stretch: float) -> float:
+        """Force along δ - Δ at stretch s = δ - Δ (tension positive; the element pulls the
+        measured bodies back with -f): k·s."""
+        return self.stiffness * stretch
+
+
+@dataclass(frozen=True)
+class Coulomb(SpringDamper):
+    """Stick stiffness ``stiffness`` in series with a slider of limit ``limit`` (N or N·m),
+    and the damper ``damping`` in parallel (the module docstring): force k·s up to ±F."""
+
+    limit: float = math.inf
+
+    def __post_init__(self) -> None:
+        if not self.limit >= 0:
+            raise ValueError(f"Coulomb element {self.name!r}: limit must be >= 0, got "
+                             f"{self.limit}")
+
+    def spring_force(self, stretch: float) -> float:
+        """k·s clipped to ±F (the quasi-static characteristic entered from s = 0)."""
+        return min(max(self.stiffness * stretch, -self.limit), self.limit)
+
+    def sliding(self, stretch: float) -> bool:
+        """Whether the slider slips at stretch s: |k·s| > F."""
+        return abs(self.stiffness * stretch) > self.limit
+
+
+@dataclass(frozen=True)
+class Clearance(SpringDamper):
+    """Inner stiffness ``stiffness`` (k_0, often 0), a gap ±``gap`` (m or rad) and a stop of
+    stiffness ``stop_stiffness`` (k_s) past it, the damper ``damping`` in parallel (the
+    module docstring)."""
+
+    gap: float = 0.0
+    stop_stiffness: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (self.gap >= 0 and self.stop_stiffness >= 0):
+            raise ValueError(f"clearance {self.name!r}: gap and stop stiffness must be >= 0")
+
+    @property
+    def linear_stiffness(self) -> float:
+        """k_0 with the gap open, k_0 + k_s with none (g = 0)."""
+        return self.stiffness + (self.stop_stiffness if self.gap == 0 else 0.0)
+
+    def spring_force(self, stretch: float) -> float:
+        """k_0·s + k_s·(s - clip(s, -g, g))."""
+        return (self.stiffness * stretch
+                + self.stop_stiffness * (stretch - min(max(stretch, -self.gap), self.gap)))
+
+    def closed(self, stretch: float) -> bool:
+        """Whether the stop is engaged at stretch s: |s| > g."""
+        return abs(stretch) > self.gap
+
+
+@dataclass(frozen=True)
+class Breakaway:
+    """A request to limit the force of the model's spring ``element`` to ±``limit``:
+    ``VehicleModel.with_breakaways`` turns that element into a :class:`Coulomb` element
+    (MIT Fig. H.7's secondary yaw breakaway torque, given beside a model that has the
+    spring only)."""
+
+    element: str
+    limit: float
 
 
 def spring_damper(name: str, a: Point, b: Point, axis: Axis, stiffness: float,

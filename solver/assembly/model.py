@@ -6,18 +6,28 @@ centred running, K = -∂Q/∂q and C(V) = -∂Q/∂q' with C split as the linea
 (suspension, creep ∝ 1/V, gyroscopic ∝ V, ``solver.mechanics.system``), and the mass
 matrix M = Σ_bodies Σ_components I·P_cᵀP_c of the kinetic energy ½ Σ I (P_c q')². The
 existing eigenvalue scan, critical-speed search and mode tracking run on the result.
+Coulomb and clearance elements (``solver.assembly.elements``) enter ``forces`` with their
+quasi-static characteristic and ``linear_system`` with its slope at centred running (stuck;
+gap open).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, fields, replace
 from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
 
 from solver.assembly.bodies import POSE, Body
-from solver.assembly.elements import Deflection, SpringDamper, WheelRailContact
+from solver.assembly.elements import (
+    Breakaway,
+    Coulomb,
+    Deflection,
+    SpringDamper,
+    WheelRailContact,
+)
 from solver.mechanics.system import LinearSystem
 
 Array = NDArray[np.float64]
@@ -104,11 +114,12 @@ class VehicleModel:
             for component, inertia in body.inertia.items():
                 p = motion[POSE.index(component)]
                 mass += inertia * np.outer(p, p)
-        springs = [e for e in self.elements if e.stiffness]
+        springs = [e for e in self.elements if e.linear_stiffness]
         dampers = [e for e in self.elements if e.damping]
         e_rows = self.rows([e.spring_deflection for e in springs])
         d_rows = self.rows([e.deflection for e in dampers])
-        stiffness = e_rows.T @ (np.array([e.stiffness for e in springs])[:, None] * e_rows)
+        stiffness = e_rows.T @ (np.array([e.linear_stiffness for e in springs])[:, None]
+                                * e_rows)
         damping = d_rows.T @ (np.array([e.damping for e in dampers])[:, None] * d_rows)
         creep, gyro = np.zeros((n, n)), np.zeros((n, n))
         for contact in self.contacts:
@@ -117,6 +128,23 @@ class VehicleModel:
             gyro += p.T @ contact.blocks.damping_gyro @ p
             stiffness += p.T @ contact.blocks.stiffness @ p
         return LinearSystem(self.dofs, mass, damping, creep, gyro, stiffness)
+
+    def with_breakaways(self, breakaways: Sequence[Breakaway]) -> VehicleModel:
+        """This model with each named spring a :class:`Coulomb` element of the breakaway's
+        limit (its stiffness the stick stiffness, its damper kept); ValueError naming
+        elements that are not springs of the model."""
+        limits = {b.element: b.limit for b in breakaways}
+        springs = {e.name for e in self.elements if e.stiffness}
+        unknown = set(limits) - springs
+        if unknown:
+            raise ValueError(f"breakaway elements not in the model: {sorted(unknown)}")
+        if not limits:
+            return self
+        own = {f.name for f in fields(SpringDamper)}
+        elements = tuple(
+            Coulomb(**{f: getattr(e, f) for f in own}, limit=limits[e.name])
+            if e.name in limits else e for e in self.elements)
+        return replace(self, elements=elements)
 
     def rigid_motion(self, lateral: float, yaw: float) -> Array:
         """Coordinates of the whole vehicle moved rigidly by ``lateral`` (m) and yawed by
@@ -140,7 +168,7 @@ class VehicleModel:
         wrenches = {name: np.zeros(len(POSE)) for name in self.motions}
         for element in self.elements:
             spring = element.spring_deflection
-            _apply(wrenches, spring, -element.stiffness * _measure(spring, poses))
+            _apply(wrenches, spring, -element.spring_force(_measure(spring, poses)))
             if element.damping:
                 _apply(wrenches, element.deflection,
                        -element.damping * _measure(element.deflection, velocities))

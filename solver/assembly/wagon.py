@@ -72,7 +72,7 @@ from solver.nonlinear.simulation import centred_state
 from solver.spec.freight import FreightWagonSpec
 
 if TYPE_CHECKING:
-    from solver.assembly.curving import Breakaway
+    from solver.assembly.elements import Breakaway
 
 Array = NDArray[np.float64]
 RAILS = tuple(f"rail{i}.{side}" for i in range(1, 5) for side in ("left", "right"))
@@ -287,7 +287,7 @@ def curving_model(spec: FreightWagonSpec) -> tuple[VehicleModel, list[Breakaway]
     contact carries its own (``profile_contact``). The contacts carry the wagon's contact
     law linearised with its rails held (:meth:`WagonModel.held_rail_blocks`), so that
     the model's ``linear_system`` is the wagon's on stiff rails."""
-    from solver.assembly.curving import Breakaway
+    from solver.assembly.elements import Breakaway
 
     wheelsets, frames, carbody, elements = _running_gear(spec)
     breakaways = []

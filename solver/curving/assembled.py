@@ -21,13 +21,8 @@ from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
 
-from solver.assembly.curving import (
-    AssembledCurving,
-    Breakaway,
-    CurvingState,
-    load_shift,
-    profile_contact,
-)
+from solver.assembly.curving import AssembledCurving, CurvingState, load_shift, profile_contact
+from solver.assembly.elements import Breakaway
 from solver.assembly.model import VehicleModel
 from solver.curving.analysis import Sweep, coupler_force, power_balance_error, wheel_result
 from solver.curving.condition import CurveCondition, Misalignment

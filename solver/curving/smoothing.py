@@ -36,3 +36,24 @@ def smooth_clip(x, low: float, high: float, width: float):
 def smooth_clip_slope(x, low: float, high: float, width: float):
     """d smooth_clip / dx."""
     return ramp_slope(x - low, width) - ramp_slope(x - high, width)
+
+
+@njit(cache=True)
+def compact_ramp(v, width: float):
+    """max(v, 0) with its corner rounded on one side only: 0 for v ≤ 0 (exactly),
+    v²/(2w) on 0 < v < w, v - w/2 beyond (C¹; a stop that touches only once v > 0)."""
+    if v <= 0.0:
+        return 0.0
+    if v < width:
+        return 0.5 * v * v / width
+    return v - 0.5 * width
+
+
+@njit(cache=True)
+def compact_ramp_slope(v, width: float):
+    """d compact_ramp / dv: 0, v/w, 1 on the three pieces."""
+    if v <= 0.0:
+        return 0.0
+    if v < width:
+        return v / width
+    return 1.0

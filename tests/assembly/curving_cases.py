@@ -16,13 +16,8 @@ from typing import Any
 
 from solver import presets
 from solver.assembly import locomotive, mit, three_piece, wagon
-from solver.assembly.curving import (
-    AssembledCurving,
-    Breakaway,
-    CurvingState,
-    load_shift,
-    profile_contact,
-)
+from solver.assembly.curving import AssembledCurving, CurvingState, load_shift, profile_contact
+from solver.assembly.elements import Breakaway
 from solver.assembly.model import VehicleModel
 from solver.curving.analysis import contact_model
 from solver.curving.track import Curve, curve

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from solver.assembly import Body
-from solver.assembly.curving import AssembledCurving, Breakaway, CurvingState
+from solver.assembly.curving import AssembledCurving, CurvingState
 from solver.curving import CurvingConvergenceError
 from tests.assembly.curving_cases import FAMILIES, FamilyCase, condition
 
@@ -146,7 +146,6 @@ def _misaligned(family: str, radius: float, direction: int, misalignment: dict[s
     """The family's equilibrium with resting offsets of named coordinates."""
     plain = FamilyCase(family).equations(condition(radius), direction)
     return AssembledCurving(plain.model, plain.contact, plain.curve, direction,
-                            [Breakaway(e, t) for e, t in plain.breakaways.items()],
                             misalignment=misalignment).solve()
 
 
@@ -195,8 +194,7 @@ def _driven(family: str, radius: float, direction: int = 1,
             torque: float = TRACTION) -> AssembledCurving:
     plain = FamilyCase(family).equations(condition(radius), direction)
     return AssembledCurving(plain.model, replace(plain.contact, drive_torque=torque),
-                            plain.curve, direction,
-                            [Breakaway(e, t) for e, t in plain.breakaways.items()])
+                            plain.curve, direction)
 
 
 @pytest.mark.parametrize("family", ["locomotive-4axle", "locomotive-6axle"])

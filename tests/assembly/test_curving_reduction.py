@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from solver.assembly import mit
-from solver.assembly.curving import AssembledCurving, Breakaway
+from solver.assembly.curving import AssembledCurving
+from solver.assembly.elements import Breakaway
 from solver.curving.analysis import contact_model
 from solver.curving.track import curve
 from solver.curving.truck import TruckCurving, TruckInputs
