@@ -57,6 +57,7 @@ from solver.contact.tables import pair_constraints
 from solver.creep.compiled import law_index
 from solver.curving.analysis import hertz_coefficient_set, power_balance_error
 from solver.curving.contact import ContactArrays
+from solver.curving.result import ElementCondition, ElementType
 from solver.curving.track import Curve
 from solver.curving.truck import (
     ANGLE_SCALE,
@@ -101,10 +102,10 @@ class ElementState:
     ``open``/``closed`` (clearance: |s| ≤ g or beyond)."""
 
     name: str
-    kind: str
+    kind: ElementType
     stretch: float
     force: float
-    state: str
+    state: ElementCondition
 
 
 @dataclass(frozen=True)
@@ -226,10 +227,14 @@ class AssembledCurving:
         """K of the linear elements and parts (a clearance's inner stiffness); rows, type
         codes, stiffnesses, limits and roundings of the nonlinear ones."""
         nonlinear = {id(e) for e in self._nonlinear}
-        linear = [(e, e.stiffness if id(e) in nonlinear else e.linear_stiffness)
-                  for e in self.model.elements
-                  if not (isinstance(e, Coulomb) and id(e) in nonlinear)]
-        linear = [(e, k) for e, k in linear if k]
+
+        def linear_part(e: SpringDamper) -> float:
+            """A clearance's inner stiffness; a Coulomb element of infinite limit stuck."""
+            if isinstance(e, Coulomb):
+                return 0.0 if id(e) in nonlinear else e.stiffness
+            return e.stiffness if id(e) in nonlinear else e.linear_stiffness
+
+        linear = [(e, linear_part(e)) for e in self.model.elements if linear_part(e)]
         rows = self.model.rows([e.spring_deflection for e, _ in linear])
         stiffness = rows.T @ (np.array([k for _, k in linear])[:, None] * rows)
         elements = self._nonlinear
@@ -427,7 +432,7 @@ class AssembledCurving:
             if isinstance(element, Coulomb):
                 force = (element.spring_force(stretch) if i is None else float(
                     element_force(kinds[i], stretch, k[i], limits[i], widths[i])[0]))
-                state = "sliding" if element.sliding(stretch) else "stuck"
+                state: ElementCondition = "sliding" if element.sliding(stretch) else "stuck"
                 states.append(ElementState(element.name, "coulomb", stretch, force, state))
                 continue
             force = element.linear_stiffness * stretch if i is None else (

@@ -14,8 +14,8 @@ function argument: numba would compile a kernel taking a function afresh in ever
 ``solver.assembly.nonlinear_kernel``):
 - :data:`COULOMB`: stick stiffness k in series with a slider of limit F entered
   quasi-statically from s = 0, f = clip(k·s, -F, F) (MIT Fig. H.7), its corners rounded
-  over a force width as ``solver.curving.smoothing.smooth_clip`` (the App. H truck's
-  breakaway: the same rounding, so the reduction of ``solver.curving.truck`` stays exact);
+  over a force width w as ``solver.curving.smoothing.compact_clip``: exactly k·s while
+  |k·s| ≤ F - w/2 (stuck), exactly ±F beyond F + w/2 (sliding), whatever F;
 - :data:`CLEARANCE`: the stop of a clearance, f = k_s·(s - clip(s, -g, g)), with
   ``solver.curving.smoothing.compact_ramp`` over a width past each end of the gap: exactly
   zero while |s| ≤ g (the inner stiffness k_0 is linear and stays in K).
@@ -28,10 +28,10 @@ from numba import njit
 
 from solver.curving.contact import FIELDS as CONTACT_FIELDS
 from solver.curving.smoothing import (
+    compact_clip,
+    compact_clip_slope,
     compact_ramp,
     compact_ramp_slope,
-    smooth_clip,
-    smooth_clip_slope,
 )
 from solver.curving.truck_kernel import _decreases
 from solver.curving.wheelset import _jacobian, _outputs
@@ -55,8 +55,8 @@ def element_force(kind, stretch, stiffness, limit, width):
     k_s (clearance), ``limit`` F or g, ``width`` the rounding (module docstring)."""
     if kind == COULOMB:
         v = stiffness * stretch
-        return (smooth_clip(v, -limit, limit, width),
-                stiffness * smooth_clip_slope(v, -limit, limit, width))
+        return (compact_clip(v, -limit, limit, width),
+                stiffness * compact_clip_slope(v, -limit, limit, width))
     return (stiffness * (compact_ramp(stretch - limit, width)
                          - compact_ramp(-stretch - limit, width)),
             stiffness * (compact_ramp_slope(stretch - limit, width)

@@ -20,10 +20,14 @@ them at their linearisation about centred running (δ = 0) with nothing else to 
   elastic-perfectly-plastic element; MIT Fig. H.7's secondary yaw breakaway, a centre plate,
   friction wedges), with a parallel damper c. Entered quasi-statically from δ = 0 (a curve
   entered from tangent track) its force is k·δ clipped to ±F: stuck while |k·δ| ≤ F,
-  sliding at ±F beyond. Linearised at centred running it is stuck: k and c, where c is the
-  spec's equivalent viscous damping of the friction, c_eq = 4F/(πAω)
-  (``solver.mechanics.friction``), so the linear models' critical speeds are those of the
-  spring k and damper c_eq they had before the element had a limit.
+  sliding at ±F beyond. Linearised at centred running a breakaway (a spring of the linear
+  models given a limit: MIT's secondary yaw, the wagon's centre plate) is stuck, k and c;
+  a friction surface in parallel with the suspension (``stuck_in_linear_model`` False: a
+  three-piece truck's wedges, a centre plate without a yaw spring, whose stick stiffness is
+  the rigid contact's) is sliding: no stiffness and its equivalent viscous damper, c_eq =
+  4F/(πAω) at the spec's amplitude and frequency (harmonic balance,
+  ``solver.mechanics.friction``). Either way the linear models have the springs and
+  dampers they had before the element had a limit, and their critical speeds do not move.
 - :class:`Clearance`, an inner stiffness k_0 with a gap ±g past which a stop of stiffness
   k_s engages (a bump stop, an axle's lateral play): force k_0·δ + k_s·(δ - clip(δ, -g, g)).
   Linearised at centred running the gap is open (g > 0): k_0 alone (with g = 0 the stop
@@ -131,11 +135,19 @@ class Coulomb(SpringDamper):
     and the damper ``damping`` in parallel (the module docstring): force k·s up to ±F."""
 
     limit: float = math.inf
+    stuck_in_linear_model: bool = True
+    """True: a breakaway, linearised stuck (k); False: a parallel friction surface,
+    linearised sliding (no stiffness, its damper c_eq)."""
 
     def __post_init__(self) -> None:
         if not self.limit >= 0:
             raise ValueError(f"Coulomb element {self.name!r}: limit must be >= 0, got "
                              f"{self.limit}")
+
+    @property
+    def linear_stiffness(self) -> float:
+        """k stuck, or none for a parallel friction surface (the module docstring)."""
+        return self.stiffness if self.stuck_in_linear_model else 0.0
 
     def spring_force(self, stretch: float) -> float:
         """k·s clipped to ±F (the quasi-static characteristic entered from s = 0)."""

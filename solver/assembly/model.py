@@ -6,9 +6,10 @@ centred running, K = -∂Q/∂q and C(V) = -∂Q/∂q' with C split as the linea
 (suspension, creep ∝ 1/V, gyroscopic ∝ V, ``solver.mechanics.system``), and the mass
 matrix M = Σ_bodies Σ_components I·P_cᵀP_c of the kinetic energy ½ Σ I (P_c q')². The
 existing eigenvalue scan, critical-speed search and mode tracking run on the result.
-Coulomb and clearance elements (``solver.assembly.elements``) enter ``forces`` with their
-quasi-static characteristic and ``linear_system`` with its slope at centred running (stuck;
-gap open).
+A clearance (``solver.assembly.elements``) enters ``forces`` with its characteristic and
+``linear_system`` with its slope at centred running (gap open); a Coulomb element enters
+both as its linearisation (stuck, or its equivalent viscous damper): its quasi-static
+characteristic is the curving equilibrium's (``solver.assembly.curving``).
 """
 
 from __future__ import annotations
@@ -168,7 +169,10 @@ class VehicleModel:
         wrenches = {name: np.zeros(len(POSE)) for name in self.motions}
         for element in self.elements:
             spring = element.spring_deflection
-            _apply(wrenches, spring, -element.spring_force(_measure(spring, poses)))
+            stretch = _measure(spring, poses)
+            _apply(wrenches, spring, -(element.linear_stiffness * stretch
+                                       if isinstance(element, Coulomb)
+                                       else element.spring_force(stretch)))
             if element.damping:
                 _apply(wrenches, element.deflection,
                        -element.damping * _measure(element.deflection, velocities))

@@ -13,6 +13,14 @@ a constraint: the reading recorded in docs/validation.md, "Ch. 7 families") and 
 - centre plate: lateral pin to the carbody h_c below its c.g., yaw (centre-plate friction as
   equivalent damping); side bearers at ±d_sb between bolster and carbody, vertical;
 and the carbody's weight above the centre plate as -W_c·h_c on its roll (MIT E-16).
+Friction (docs/validation.md, "Coulomb and clearance elements"), as Coulomb elements of
+``solver.assembly.elements`` that the linear models take as the spec's equivalent viscous
+dampers (in the spring nests and the centre-plate yaw above) and the curving equilibrium at
+their stick/slip state: the snubber wedges' friction F per nest in the nest's lateral path
+(bolster end against side frame, in parallel with k_sy), the centre-plate friction torque
+between bolster and carbody (in parallel with k_sψ), both rigid while they stick
+(:data:`RIGID_STICK`); with ``secondary.warp_breakaway_moment`` the warp k_w in series with
+the wedges' slip at M_w.
 Heights: the spec gives only h_c, so the trucks' elements are at one height and the carbody
 c.g. h_c above it. Wheel/rail: the App. C blocks of ``solver.stability.wheelrail``.
 """
@@ -21,6 +29,7 @@ from __future__ import annotations
 
 from solver.assembly.bodies import Body
 from solver.assembly.elements import (
+    Coulomb,
     SpringDamper,
     WheelRailContact,
     Y,
@@ -35,6 +44,12 @@ from solver.assembly.suspension import SIDES, side
 from solver.spec.three_piece import ThreePieceFreightCarSpec
 from solver.spec.vehicle import GRAVITY
 from solver.stability.wheelrail import DEFAULT_ASSUMPTIONS, Assumptions, wheelset_force_blocks
+
+RIGID_STICK = 1e-5
+"""Deflection (m, or rad) of a rigid friction surface's contact at its friction limit: the
+stick stiffness F/RIGID_STICK of the wedges and the centre plate, a penalty stiff against
+every other element (their stuck deflections are ≥ 1e-4; a test checks that a tenth of it
+moves no result)."""
 
 BOOK_ORDER = (
     *(f"wheelset{i}.lateral" for i in range(1, 5)),
@@ -104,9 +119,25 @@ def _truck(spec: ThreePieceFreightCarSpec, truck: int, sign: int, carbody: Body
                             (s.longitudinal_stiffness, s.lateral_stiffness, s.vertical_stiffness),
                             (s.longitudinal_damping, s.nest_lateral_damping,
                              s.nest_vertical_damping))
-    elements.append(rotational_spring_damper(f"{bolster.name}.warp", bolster, frames[0], Z,
-                                             s.warp_stiffness, s.warp_damping))
+        if s.snubber is not None:
+            elements.append(_friction(
+                f"{bolster.name}.wedges{side(sigma)}",
+                spring_damper("", bolster.point(0.0, sigma * d), frame.point(), Y, 0.0),
+                s.snubber.friction_force))
+    warp = rotational_spring_damper(f"{bolster.name}.warp", bolster, frames[0], Z,
+                                    s.warp_stiffness, s.warp_damping)
+    if s.warp_breakaway_moment is not None:
+        warp = Coulomb(warp.name, warp.deflection, warp.stiffness, warp.damping,
+                       limit=s.warp_breakaway_moment)
+    elements.append(warp)
     return wheelsets, [*frames, bolster], elements + _center_plate(spec, bolster, carbody)
+
+
+def _friction(name: str, path: SpringDamper, limit: float) -> Coulomb:
+    """A rigid friction surface of limit ``limit`` on ``path``'s deflection, in parallel
+    with the suspension there (its equivalent damping is already that suspension's)."""
+    return Coulomb(name, path.deflection, limit / RIGID_STICK, limit=limit,
+                   stuck_in_linear_model=False)
 
 
 def _center_plate(spec: ThreePieceFreightCarSpec, bolster: Body, carbody: Body
@@ -120,6 +151,9 @@ def _center_plate(spec: ThreePieceFreightCarSpec, bolster: Body, carbody: Body
         rotational_spring_damper(f"{bolster.name}.center_plate_yaw", bolster, carbody, Z,
                                  s.yaw_stiffness, s.center_plate_yaw_damping),
     ]
+    if s.center_plate_friction is not None:
+        elements.append(_friction(f"{bolster.name}.center_plate_friction", elements[1],
+                                  s.center_plate_friction.friction_torque))
     for sigma in SIDES:
         elements.append(spring_damper(
             f"{bolster.name}.side_bearer{side(sigma)}",

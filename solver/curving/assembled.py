@@ -26,7 +26,7 @@ from solver.assembly.elements import Breakaway
 from solver.assembly.model import VehicleModel
 from solver.curving.analysis import Sweep, coupler_force, power_balance_error, wheel_result
 from solver.curving.condition import CurveCondition, Misalignment
-from solver.curving.result import CurvingResult, TruckResult, WheelsetResult
+from solver.curving.result import CurvingResult, ElementResult, TruckResult, WheelsetResult
 from solver.curving.track import Curve, curve
 from solver.curving.wheelset import WheelsetContactModel
 
@@ -84,7 +84,9 @@ def analyze(spec: Any, model: VehicleModel, condition: CurveCondition, *,
         family=spec.kind, radius=None if track.tangent else track.radius,
         degree_of_curve=track.degree_of_curve, cant_deficiency=track.cant_deficiency,
         speed=track.speed, flanging_wheel_work=trucks[0].flanging_wheel_work,
-        total_work=trucks[0].total_work, trucks=trucks)
+        total_work=trucks[0].total_work, trucks=trucks,
+        elements=[ElementResult(name=e.name, type=e.kind, state=e.state, deflection=e.stretch,
+                                force=e.force) for e in state.elements])
 
 
 def wheelset_misalignment(model: VehicleModel, misalignment: Misalignment

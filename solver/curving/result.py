@@ -80,6 +80,26 @@ class TruckResult(BaseModel):
     continuation_steps: int = Field(description="Curvature steps the solver needed")
 
 
+ElementType = Literal["coulomb", "clearance"]
+ElementCondition = Literal["stuck", "sliding", "open", "closed"]
+
+
+class ElementResult(BaseModel):
+    """A Coulomb or clearance element of an assembled vehicle at the equilibrium."""
+
+    name: str = Field(description="Element of the assembled model, e.g. bolster1.warp, "
+                                  "truck1.bump_stop")
+    type: ElementType = Field(
+        description="coulomb: a stick stiffness in series with a slider; clearance: a gap "
+                    "and a stop past it")
+    state: ElementCondition = Field(
+        description="stuck/sliding (coulomb: |k·δ| up to or beyond its limit), open/closed "
+                    "(clearance: |δ| up to or beyond its gap)")
+    deflection: float = Field(description="δ of the element, m or rad")
+    force: float = Field(description="Force (N) or torque (N·m) of the element along δ, "
+                                     "tension positive")
+
+
 class CurvingResult(BaseModel):
     """Steady-state curving of the front and rear truck (the MIT truck: decoupled
     half-carbody models; the other families: one whole-vehicle equilibrium)."""
@@ -95,3 +115,8 @@ class CurvingResult(BaseModel):
     flanging_wheel_work: float = Field(description="Front truck flanging-wheel work, N")
     total_work: float = Field(description="Front truck total work, N (= J/m)")
     trucks: list[TruckResult] = Field(description="Front, rear truck")
+    elements: list[ElementResult] | None = Field(
+        default=None,
+        description="The whole assembled vehicle's Coulomb and clearance elements at their "
+                    "state (friction wedges, centre plates, warp, axle play, bump stops); "
+                    "null for App. H's trucks")

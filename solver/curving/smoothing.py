@@ -57,3 +57,18 @@ def compact_ramp_slope(v, width: float):
     if v < width:
         return v / width
     return 1.0
+
+
+@njit(cache=True)
+def compact_clip(x, low: float, high: float, width: float):
+    """Π_[low,high](x) with each corner rounded on [corner - w/2, corner + w/2] only
+    (:func:`compact_ramp`): exactly x between, exactly low or high beyond (C¹)."""
+    return (x - compact_ramp(x - high + 0.5 * width, width)
+            + compact_ramp(low - x + 0.5 * width, width))
+
+
+@njit(cache=True)
+def compact_clip_slope(x, low: float, high: float, width: float):
+    """d compact_clip / dx."""
+    return (1.0 - compact_ramp_slope(x - high + 0.5 * width, width)
+            - compact_ramp_slope(low - x + 0.5 * width, width))

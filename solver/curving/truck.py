@@ -47,7 +47,9 @@ COORDINATES = ["wheelset1.lateral", "wheelset1.yaw", "wheelset2.lateral", "wheel
 """Suspension coordinates (truck reference); carbody yaw is the prescribed chord angle."""
 
 BREAKAWAY_SMOOTHING = 1e-3
-"""Relative width of the rounded corner of the breakaway characteristic (Fig. H.7)."""
+"""Relative width of the rounded corners of the breakaway characteristic (Fig. H.7),
+``solver.curving.smoothing.compact_clip``: exactly k·Δψ within T_b - w/2, exactly ±T_b
+beyond T_b + w/2 (the Coulomb elements of the assembled curving, the same rounding)."""
 LENGTH_SCALE = 1e-3
 ANGLE_SCALE = 1e-3
 NEWTON_TOLERANCE = 1e-10

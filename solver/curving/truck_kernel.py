@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 from solver.curving.contact import FIELDS
-from solver.curving.smoothing import smooth_clip, smooth_clip_slope
+from solver.curving.smoothing import compact_clip, compact_clip_slope
 from solver.curving.suspension import spring_force, spring_slope
 from solver.curving.wheelset import _jacobian, _outputs
 
@@ -75,7 +75,7 @@ def _suspension(truck, z, curvature, residual, suspension, slopes):
     forces = np.empty(8)
     _primary(q, b, dp, lat_rates, lat_bps, lat_w, lon_rates, lon_bps, lon_w, forces, slopes)
     v = yaw_stiffness * (q[5] - q[7])
-    suspension[7] = -smooth_clip(v, -breakaway_torque, breakaway_torque, breakaway_width)
+    suspension[7] = -compact_clip(v, -breakaway_torque, breakaway_torque, breakaway_width)
     for i in range(7):
         generalized = forces[i]
         for j in range(8):
@@ -131,7 +131,7 @@ def truck_jacobian(kernel, truck, x, curvature, residual, jac, suspension):
     for i in range(7):
         for j in range(7):
             jac[suspended[i], suspended[j]] += slopes[i, j] - stiffness[i, j]
-    jac[suspended[5], suspended[5]] -= yaw_stiffness * smooth_clip_slope(
+    jac[suspended[5], suspended[5]] -= yaw_stiffness * compact_clip_slope(
         v, -breakaway_torque, breakaway_torque, breakaway_width)
     jac *= jacobian_scales
 

@@ -65,6 +65,22 @@ class LocomotivePrimary(SpecModel):
     vertical_damping: Damping = Field(default=0.0, ge=0, description="c_pz per axlebox, N·s/m")
     half_spacing: Length = Field(
         gt=0, description="d_p, half the lateral spacing of the primary springs, m")
+    middle_axle_lateral_play: Length | None = Field(
+        default=None, ge=0,
+        description="g, lateral play per side of the middle wheelset of a three-axle truck "
+                    "in its axleboxes, m: within ±g it moves laterally free of the frame, "
+                    "beyond it against middle_axle_play_stiffness; null: no play (k_py)")
+    middle_axle_play_stiffness: Stiffness | None = Field(
+        default=None, ge=0,
+        description="Lateral stiffness per axlebox of the middle wheelset past its play, "
+                    "N/m; null: k_py")
+
+    @model_validator(mode="after")
+    def _play_stiffness_needs_play(self) -> LocomotivePrimary:
+        if self.middle_axle_play_stiffness is not None and self.middle_axle_lateral_play is None:
+            raise ValueError("primary.middle_axle_play_stiffness needs "
+                             "primary.middle_axle_lateral_play")
+        return self
 
 
 class LocomotiveSecondary(SpecModel):
@@ -79,6 +95,21 @@ class LocomotiveSecondary(SpecModel):
     yaw_damping: RotDamping = Field(default=0.0, ge=0, description="c_sψ per truck, N·m·s/rad")
     half_spacing: Length = Field(
         gt=0, description="d_s, half the lateral spacing of the secondary vertical springs, m")
+    lateral_bump_stop_gap: Length | None = Field(
+        default=None, ge=0,
+        description="Lateral clearance per side between truck frame and carbody before the "
+                    "secondary lateral bump stop (one per truck, at the truck centre) "
+                    "touches, m; null: no bump stop")
+    lateral_bump_stop_stiffness: Stiffness | None = Field(
+        default=None, ge=0,
+        description="Stiffness of the secondary lateral bump stop past its gap, N/m")
+
+    @model_validator(mode="after")
+    def _bump_stop_complete(self) -> LocomotiveSecondary:
+        if (self.lateral_bump_stop_gap is None) != (self.lateral_bump_stop_stiffness is None):
+            raise ValueError("secondary.lateral_bump_stop_gap and "
+                             "secondary.lateral_bump_stop_stiffness are given together")
+        return self
 
 
 class LocomotiveSpec(SpecModel):
@@ -109,6 +140,9 @@ class LocomotiveSpec(SpecModel):
     @model_validator(mode="after")
     def _geometry_consistent(self) -> LocomotiveSpec:
         check_trucks_fit(self.truck.half_wheelbase, self.carbody.truck_center_half_distance)
+        if self.primary.middle_axle_lateral_play is not None and self.axles_per_truck != 3:
+            raise ValueError("primary.middle_axle_lateral_play needs three-axle trucks "
+                             "(axles_per_truck 3)")
         return self
 
     @property

@@ -5,7 +5,10 @@ two bolsters, four side frames, four wheelsets. Element counts: primary (adapter
 per axlebox (two per wheelset), spring-nest elements per side (two per truck), warp,
 centre-plate yaw and side bearers per truck (side bearers per side). Friction snubbers and
 centre-plate friction can be given as a friction force (torque) and an amplitude; they enter
-as equivalent viscous dampers, c_eq = 4F/(πAω) (``solver.mechanics.friction``). Field names
+the linear models as equivalent viscous dampers, c_eq = 4F/(πAω)
+(``solver.mechanics.friction``), and the steady curving equilibrium as Coulomb elements: the
+centre-plate friction torque limits the centre-plate yaw torque, ``warp_breakaway_moment``
+the warp moment (docs/validation.md, "Coulomb and clearance elements"). Field names
 follow the MIT vehicle's where the element is the same. All values SI; unit strings accepted.
 """
 
@@ -140,6 +143,12 @@ class ThreePieceSecondary(SpecModel):
         default=0.0, ge=0, description="Side-bearer vertical damping per side, N·s/m")
     side_bearer_half_spacing: Length = Field(
         gt=0, description="Half the lateral distance between the side bearers, m")
+    warp_breakaway_moment: Torque | None = Field(
+        default=None, ge=0,
+        description="M_w, warp moment per truck at which the friction wedges slip (the "
+                    "bolster then turns against the side frames at M_w; below it the warp "
+                    "stiffness holds), N·m; null: the warp stays linear. Curving only: the "
+                    "linear models take the warp stiffness and damping")
 
     @property
     def nest_lateral_damping(self) -> float:

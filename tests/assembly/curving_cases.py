@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from solver import presets
-from solver.assembly import locomotive, mit, three_piece, wagon
+from solver.assembly import Body, locomotive, mit, three_piece, wagon
 from solver.assembly.curving import AssembledCurving, CurvingState, load_shift, profile_contact
 from solver.assembly.elements import Breakaway
 from solver.assembly.model import VehicleModel
@@ -80,12 +80,48 @@ class FamilyCase:
         return self.equations(condition(radius, cant_deficiency), direction).solve()
 
 
+def mirror_names(case: FamilyCase) -> dict[str, str]:
+    """Each coordinate's counterpart on the mirror image: the body at (x, -y)."""
+    bodies = case.model(case.spec()).bodies
+
+    def kind(body: Body) -> tuple[str, tuple[str, ...]]:
+        return body.name.rstrip("0123456789"), body.dofs
+
+    by_place = {(b.location, kind(b)): b.name for b in bodies}
+    mirror = {}
+    for body in bodies:
+        x, y = body.location
+        image = by_place[((x, -y), kind(body))]
+        for name in body.dof_names():
+            mirror[name] = name.replace(body.name, image, 1)
+    return mirror
+
+
 def condition(radius: float, cant_deficiency: float = 0.0) -> Curve:
     """A curve of ``radius`` (m; math.inf: tangent track) at ``cant_deficiency`` (rad)."""
     if math.isinf(radius):
         return Curve(math.inf, cant_deficiency, 20.0)
     return curve(radius=radius, cant_deficiency=cant_deficiency)
 
+
+WARP_BREAKAWAY = 5.0e3
+"""A warp moment at which the three-piece truck's wedges slip, N·m, for the checks (the
+preset has none: no published value; the 300 m curves warp the truck against it)."""
+BUMP_STOPS = (("secondary.lateral_bump_stop_gap", 0.02),
+              ("secondary.lateral_bump_stop_stiffness", 1.0e6))
+"""Secondary lateral bump stops of the checks: 20 mm gap, 1 MN/m (no published value; with
+2 MN/m the four-axle locomotive's continuation to 600 m at 0.1 rad ends at R = 604 m)."""
+MIDDLE_AXLE_PLAY = (("primary.middle_axle_lateral_play", 0.01),)
+"""±10 mm lateral play of a three-axle truck's middle wheelset, for the checks."""
+ELEMENT_CASES = {
+    "freight-three-piece+warp": FamilyCase(
+        "freight-three-piece", (("secondary.warp_breakaway_moment", WARP_BREAKAWAY),)),
+    "locomotive-4axle+bump-stops": FamilyCase("locomotive-4axle", BUMP_STOPS),
+    "locomotive-6axle+play+bump-stops": FamilyCase("locomotive-6axle",
+                                                   MIDDLE_AXLE_PLAY + BUMP_STOPS),
+}
+"""The families with every Coulomb and clearance element their specs can have (Garg's car
+has its wedges and centre-plate friction in the preset)."""
 
 VALIDATION_FAMILIES = ("locomotive-4axle", "locomotive-6axle", "freight-three-piece",
                        "indian-freight-empty")
@@ -144,5 +180,51 @@ def validation_table() -> str:
     return "\n".join(lines)
 
 
+WITHOUT_FRICTION = (("secondary.center_plate_friction.friction_torque", 0.0),
+                    ("secondary.snubber.friction_force", 0.0))
+"""Garg's car with its wedges and centre plates free of friction (limits 0: no force)."""
+ELEMENT_ROWS = (
+    ("freight-three-piece", "none (friction 0)", WITHOUT_FRICTION),
+    ("freight-three-piece", "wedges, centre plates (preset)", ()),
+    ("freight-three-piece", "the same + warp breakaway 5 kN·m",
+     (("secondary.warp_breakaway_moment", WARP_BREAKAWAY),)),
+    ("locomotive-4axle", "none (preset)", ()),
+    ("locomotive-4axle", "bump stops 20 mm, 1 MN/m", BUMP_STOPS),
+    ("locomotive-6axle", "none (preset)", ()),
+    ("locomotive-6axle", "middle-axle play ±10 mm", MIDDLE_AXLE_PLAY),
+    ("locomotive-6axle", "play + bump stops", MIDDLE_AXLE_PLAY + BUMP_STOPS),
+)
+"""The rows of docs/validation.md, "Coulomb and clearance elements"."""
+
+
+def _states(state: CurvingState) -> str:
+    """The elements' states, grouped by kind of element: name suffix, state, |force|."""
+    groups: dict[str, list[str]] = {}
+    for e in state.elements:
+        kind = e.name.rsplit(".", 1)[1].rstrip("LR")
+        unit = "N·m" if kind in ("center_plate_friction", "warp") else "N"
+        groups.setdefault(kind, []).append(f"{e.state} {abs(e.force) / 1e3:.1f}")
+        groups[kind][-1] += f" k{unit}"
+    return "; ".join(f"{kind}: {', '.join(v)}" for kind, v in groups.items()) or "-"
+
+
+def elements_table() -> str:
+    """The markdown table of docs/validation.md, "Coulomb and clearance elements"."""
+    lines = ["| vehicle | elements | R (m) | φ_d (rad) | flanging-wheel work (N·m/m) | "
+             "lead L/V | lead AoA (mrad) | per wheelset y (mm) | element states (|force|) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for family, label, overrides in ELEMENT_ROWS:
+        for radius, cant in VALIDATION_CURVES:
+            state = FamilyCase(family, overrides).solve(radius, cant)
+            per = ", ".join(f"{w.lateral * 1e3:.1f}" for w in state.wheelsets)
+            lines.append(
+                f"| {family} | {label} | {radius:.0f} | {cant:.1f} | "
+                f"{state.flanging_wheel_work:.0f} | {state.l_over_v():.3f} | "
+                f"{state.lead_angle_of_attack * 1e3:.2f} | {per} | {_states(state)} |")
+    return "\n".join(lines)
+
+
 if __name__ == "__main__":
     print(validation_table())
+    print()
+    print(elements_table())

@@ -11,30 +11,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from solver.assembly import Body
 from solver.assembly.curving import AssembledCurving, CurvingState
 from solver.curving import CurvingConvergenceError
-from tests.assembly.curving_cases import FAMILIES, FamilyCase, condition
+from tests.assembly.curving_cases import FAMILIES, FamilyCase, condition, mirror_names
 
 FLANGING = 300.0
 """Radius of the flanging curve of the checks, m."""
-
-
-def _mirror_names(case: FamilyCase) -> dict[str, str]:
-    """Each coordinate's counterpart on the mirror image: the body at (x, -y)."""
-    bodies = case.model(case.spec()).bodies
-
-    def kind(body: Body) -> tuple[str, tuple[str, ...]]:
-        return body.name.rstrip("0123456789"), body.dofs
-
-    by_place = {(b.location, kind(b)): b.name for b in bodies}
-    mirror = {}
-    for body in bodies:
-        x, y = body.location
-        image = by_place[((x, -y), kind(body))]
-        for name in body.dof_names():
-            mirror[name] = name.replace(body.name, image, 1)
-    return mirror
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -43,7 +25,7 @@ def test_mirror_symmetry(family: str) -> None:
     longitudinal displacements move to the mirrored body, the wheels swap."""
     case = FamilyCase(family)
     right, left = (case.solve(FLANGING, 0.05, direction) for direction in (1, -1))
-    for name, mirrored_name in _mirror_names(case).items():
+    for name, mirrored_name in mirror_names(case).items():
         value, mirrored = right.coordinates[name], left.coordinates[mirrored_name]
         expected = value if name.endswith(".longitudinal") else -value
         assert mirrored == pytest.approx(expected, abs=1e-9, rel=1e-6), name
@@ -89,14 +71,21 @@ SOFT_YAW = {
     "locomotive-6axle": {"primary.longitudinal_stiffness": 1.0,
                          "primary.lateral_stiffness": 1.0e3},
     "freight-three-piece": {"primary.longitudinal_stiffness": 1.0,
-                            "primary.yaw_stiffness": 1.0},
+                            "primary.yaw_stiffness": 1.0,
+                            "secondary.center_plate_friction.friction_torque": 0.0},
     "indian-freight-empty": {"primary.longitudinal_stiffness": 1.0,
                              "primary.lateral_stiffness": 1.0e3},
 }
 """Wheelsets free to yaw in their frames (the six-axle truck's middle axle also free
 laterally: three axles cannot all sit on one frame's line at their pure-rolling offsets;
 the wagon's too: its stiff primary lateral, 3.6e7 N/m, holds both axles on the frame's line
-and a lateral creep force, with its angle of attack, takes the difference)."""
+and a lateral creep force, with its angle of attack, takes the difference). Garg's car
+without its centre-plate friction, in both: on any curve the truck turns under the carbody,
+the centre plate slides and its friction torque turns the bolster against the warp
+stiffness, a warp (Wolf 2004's "resistance to bolster rotation") of the same size at every
+radius, which the radial-steering limit is not about."""
+WITHOUT_FRICTION = {
+    "freight-three-piece": (("secondary.center_plate_friction.friction_torque", 0.0),)}
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -107,7 +96,7 @@ def test_radial_steering_limit(family: str) -> None:
     only a lateral creep force, ψ ≈ k_grav·y/(2 f11), balances that), far below the stiff
     truck's lead angle."""
     radius = 3000.0
-    stiff = FamilyCase(family).solve(radius)
+    stiff = FamilyCase(family, WITHOUT_FRICTION.get(family, ())).solve(radius)
     soft_case = FamilyCase(family, tuple(SOFT_YAW[family].items()))
     soft = soft_case.solve(radius)
     geometric = soft_case.spec().truck.half_wheelbase / radius
@@ -177,7 +166,7 @@ def test_misalignment_mirror_symmetry_on_a_curve() -> None:
                "wheelset3.yaw": -1e-3, "wheelset4.lateral": -1e-3}
     right = _misaligned(family, FLANGING, 1, offsets)
     left = _misaligned(family, FLANGING, -1, {k: -v for k, v in offsets.items()})
-    for name, mirrored_name in _mirror_names(FamilyCase(family)).items():
+    for name, mirrored_name in mirror_names(FamilyCase(family)).items():
         value, mirrored = right.coordinates[name], left.coordinates[mirrored_name]
         expected = value if name.endswith(".longitudinal") else -value
         assert mirrored == pytest.approx(expected, abs=1e-9, rel=1e-6), name
@@ -222,7 +211,7 @@ def test_traction_on_a_curve(family: str) -> None:
     G's saturation of the resultant creep force) leave the lead wheelset at a larger angle
     of attack and the patches doing more work."""
     right, left = (_driven(family, FLANGING, direction).solve() for direction in (1, -1))
-    for name, mirrored_name in _mirror_names(FamilyCase(family)).items():
+    for name, mirrored_name in mirror_names(FamilyCase(family)).items():
         value, mirrored = right.coordinates[name], left.coordinates[mirrored_name]
         expected = value if name.endswith(".longitudinal") else -value
         assert mirrored == pytest.approx(expected, abs=1e-9, rel=1e-6), name

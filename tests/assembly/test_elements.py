@@ -42,15 +42,16 @@ def _force(model: VehicleModel, y: float) -> float:
 
 
 def test_coulomb_sticks_then_slides_at_its_limit():
-    """f = -clip(k·y, -F, F): the spring while |k·y| ≤ F, exactly ∓F beyond."""
+    """f = clip(k·s, -F, F): the spring while |k·s| ≤ F, exactly ±F beyond; the model's
+    forces take it at its linearisation (stuck: k·s)."""
     limit = 4.0e3
-    model = _model(_as(Coulomb, SPRING, limit=limit))
-    assert _force(model, 1e-3) == pytest.approx(-STIFFNESS * 1e-3)
-    for y in (3e-3, 1e-2, -5e-2):
-        assert _force(model, y) == -np.sign(y) * limit
-    element = model.elements[0]
+    element = _as(Coulomb, SPRING, limit=limit)
     assert isinstance(element, Coulomb)
+    assert element.spring_force(1e-3) == pytest.approx(STIFFNESS * 1e-3)
+    for s in (3e-3, 1e-2, -5e-2):
+        assert element.spring_force(s) == np.sign(s) * limit
     assert element.sliding(3e-3) and not element.sliding(1e-3)
+    assert _force(_model(element), 3e-3) == pytest.approx(-STIFFNESS * 3e-3)
 
 
 def test_clearance_touches_only_past_its_gap():
@@ -62,6 +63,14 @@ def test_clearance_touches_only_past_its_gap():
         assert _force(model, y) == pytest.approx(-inner * y)
     assert _force(model, 8e-3) == pytest.approx(-inner * 8e-3 - STIFFNESS * 3e-3)
     assert _force(model, -8e-3) == pytest.approx(inner * 8e-3 + STIFFNESS * 3e-3)
+
+
+def test_a_parallel_friction_surface_is_its_damper_in_the_linear_model():
+    """Linearised sliding: no stiffness, the damper (c_eq) alone."""
+    friction = _as(Coulomb, SPRING, limit=10.0, stuck_in_linear_model=False)
+    linear = _model(friction).linear_system()
+    np.testing.assert_array_equal(linear.stiffness, np.zeros((1, 1)))
+    assert linear.damping_suspension[0, 0] == DAMPING
 
 
 @pytest.mark.parametrize("element", [
