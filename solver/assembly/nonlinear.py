@@ -16,7 +16,7 @@ Dukkipati's freight car on three-piece trucks (freight25).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 import numpy as np
@@ -26,6 +26,8 @@ from solver import families
 from solver.assembly import nonlinear_integrator as integrator
 from solver.assembly import nonlinear_kernel as kernel
 from solver.assembly.bodies import POSE
+from solver.assembly.curving_kernel import CLEARANCE, COULOMB
+from solver.assembly.elements import Clearance, Coulomb, SpringDamper
 from solver.assembly.model import VehicleModel
 from solver.contact.geometry import LEFT, RIGHT, TREAD
 from solver.contact.table import CentreCoefficients, ConstraintTable
@@ -147,7 +149,11 @@ class NonlinearContact:
     ``flange_clearance`` (m; default the table's, else :data:`FLANGE_CLEARANCE`);
     ``flange_stiffness`` N/m; ``creep_law`` the name of a law of the ``solver.creep``
     interface the kernel dispatches to (``nonlinear_kernel.CREEP_LAWS``; default the spec's
-    ``wheel_rail.creep_law``).
+    ``wheel_rail.creep_law``); ``friction_velocity`` v_ε (m/s, or rad/s for a rotary
+    surface): the model's friction surfaces (a three-piece truck's wedges, its centre plate)
+    as Coulomb friction F·tanh(ṡ/v_ε) instead of their equivalent viscous dampers c_eq
+    (default None: c_eq, as the linear models). Clearances are always their
+    piecewise-linear stops; a breakaway (a spring with a limit) stays its spring.
     """
 
     geometry: Literal["linear", "table"] | ConstraintTable = "linear"
@@ -155,6 +161,7 @@ class NonlinearContact:
     flange_clearance: float | None = None
     flange_stiffness: float = FLANGE_STIFFNESS
     creep_law: CreepLaw | None = None
+    friction_velocity: float | None = None
 
 
 def assembled_model(spec: AssembledSpec, assumptions: Assumptions = DEFAULT_ASSUMPTIONS,
@@ -224,6 +231,10 @@ class NonlinearVehicle:
     damping: Array
     wheelsets: NDArray[np.int64]
     parameters: Array
+    elements: Array
+    """The kernel's element rows (``nonlinear_kernel``): (type, k_s or 0, g or F, 0 or v_ε,
+    e over q) per clearance with a stop and, with ``friction_velocity``, per friction
+    surface."""
 
     @classmethod
     def of(cls, spec: AssembledSpec, contact: NonlinearContact = NonlinearContact(),
@@ -244,14 +255,23 @@ class NonlinearVehicle:
             geometry = ContactGeometry.of_table(table, a, contact.flange_clearance)
         linear_spec = with_coefficients(spec, geometry.coefficients)
         model = assembled_model(linear_spec, assumptions, configuration)
+        elements = _element_rows(model, contact.friction_velocity)
+        friction = {id(e) for e in model.elements if _is_friction(e, contact.friction_velocity)}
         suspension = VehicleModel(model.bodies, model.elements, (), model.order or ())
         linear = suspension.linear_system()
+        damping = linear.damping_suspension
+        if friction:
+            damping = VehicleModel(
+                model.bodies, tuple(replace(e, damping=0.0) if id(e) in friction else e
+                                    for e in model.elements), (), model.order or ()
+            ).linear_system().damping_suspension
         wheelsets = np.array([[model.dofs.index(f"{c.wheelset}.{axis}") for axis in
                                ("lateral", "yaw")] for c in model.contacts], dtype=np.int64)
         inverse_mass = np.asarray(np.linalg.inv(linear.mass), dtype=np.float64)
         return cls(linear_spec, model, geometry, contact, assumptions,
-                   inverse_mass, linear.stiffness, linear.damping_suspension,
-                   wheelsets, _parameters(linear_spec, geometry, contact, assumptions))
+                   inverse_mass, linear.stiffness, damping,
+                   wheelsets, _parameters(linear_spec, geometry, contact, assumptions),
+                   elements)
 
     def linear_system(self) -> LinearSystem:
         """The assembled linear system this model linearises to about centred running."""
@@ -266,7 +286,8 @@ class NonlinearVehicle:
         """ẋ at state x (2n) and speed (m/s)."""
         result: Array = kernel.derivatives(
             np.asarray(x, dtype=float), self.inverse_mass,
-            self.stiffness, self.damping, self.wheelsets, self.geometry.kernel_array(),
+            self.stiffness, self.damping, self.wheelsets, self.elements,
+            self.geometry.kernel_array(),
             self.kernel_parameters(speed))
         return result
 
@@ -294,6 +315,32 @@ class NonlinearVehicle:
         mass = np.linalg.inv(self.inverse_mass)
         total = float(np.sum(v * (mass @ v)))
         return float(np.sum(body)) / total if total > 0 else None
+
+
+def _is_friction(element: SpringDamper, friction_velocity: float | None) -> bool:
+    """A friction surface in parallel with the suspension, run as Coulomb friction."""
+    return (friction_velocity is not None and isinstance(element, Coulomb)
+            and not element.stuck_in_linear_model)
+
+
+def _element_rows(model: VehicleModel, friction_velocity: float | None) -> Array:
+    """The kernel's element rows (``NonlinearVehicle.elements``): clearances with a gap and
+    a stop, and the friction surfaces when ``friction_velocity`` is given (> 0)."""
+    if friction_velocity is not None and not friction_velocity > 0:
+        raise ValueError(f"friction_velocity must be > 0 m/s, got {friction_velocity}")
+    rows: list[tuple[int, float, float, float, SpringDamper]] = []
+    for e in model.elements:
+        if isinstance(e, Clearance) and e.gap > 0 and e.stop_stiffness > 0:
+            rows.append((CLEARANCE, e.stop_stiffness, e.gap, 0.0, e))
+        elif _is_friction(e, friction_velocity):
+            assert isinstance(e, Coulomb) and friction_velocity is not None
+            rows.append((COULOMB, 0.0, e.limit, friction_velocity, e))
+    n = len(model.dofs)
+    table = np.zeros((len(rows), 4 + n))
+    if rows:
+        table[:, 4:] = model.rows([e.spring_deflection for *_, e in rows])
+        table[:, :4] = [r[:4] for r in rows]
+    return table
 
 
 def _parameters(spec: Any, geometry: ContactGeometry, contact: NonlinearContact,
@@ -358,7 +405,7 @@ def simulate(
     grid = grid[grid <= duration]
     samples, n_samples, x, status, t_end, *_ = integrator.integrate(
         x0, vehicle.inverse_mass, vehicle.stiffness,
-        vehicle.damping, vehicle.wheelsets, vehicle.geometry.kernel_array(),
+        vehicle.damping, vehicle.wheelsets, vehicle.elements, vehicle.geometry.kernel_array(),
         vehicle.kernel_parameters(speed), float(duration), grid, rtol, atol, max_step)
     if status < 0:
         raise RuntimeError(f"integration failed at t = {t_end:.4f} s: "

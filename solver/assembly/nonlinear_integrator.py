@@ -81,32 +81,32 @@ def _solve_stage(lu, order, jac, h, r):
 
 
 @njit(cache=True)
-def _step(x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheelsets, g, p):
+def _step(x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheelsets, elements, g, p):
     """One ROS34PW2 step from (x, f = f(x)); returns (x_{n+1}, error estimate). The stage
     sums are the wagon integrator's (``solver.nonlinear.integrator``)."""
     k = np.zeros((4, x.size))
     for i in range(4):
         stage_f = f if i == 0 else kernel.derivatives(
-            stage_point(x, k, i), inverse_mass, stiffness, damping, wheelsets, g, p)
+            stage_point(x, k, i), inverse_mass, stiffness, damping, wheelsets, elements, g, p)
         coupling = stage_coupling(k, i)
         k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling))
     return combine_stages(x, k)
 
 
 @njit(cache=True)
-def integrate(x0, inverse_mass, stiffness, damping, wheelsets, g, p, duration,
+def integrate(x0, inverse_mass, stiffness, damping, wheelsets, elements, g, p, duration,
               sample_times, rtol, atol, max_step):
     """Integrate from ``x0`` for ``duration`` s, sampling at ``sample_times`` (increasing,
     within [0, duration]). Returns (samples [len(sample_times) × 2n], samples written,
     final state, status FINISHED or a negative failure code, final time, accepted steps,
     rejected steps)."""
-    return integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, g, p, duration,
-                            sample_times, rtol, atol, max_step, np.empty((0, 2)),
+    return integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, elements, g, p,
+                            duration, sample_times, rtol, atol, max_step, np.empty((0, 2)),
                             np.empty((0, x0.size)))[:7]
 
 
 @njit(cache=True)
-def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, g, p, duration,
+def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, elements, g, p, duration,
                      sample_times, rtol, atol, max_step, step_log, refresh_log):
     """``integrate``, and when ``step_log`` has rows, a record of the accepted steps for
     ``replay_batch``: per step its size and whether J was refreshed after it (``step_log``,
@@ -116,10 +116,10 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, g, p, dura
     logging = step_log.shape[0] > 0
     x = x0.copy()
     samples = np.zeros((sample_times.size, x.size))
-    f = kernel.derivatives(x, inverse_mass, stiffness, damping, wheelsets, g, p)
+    f = kernel.derivatives(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p)
     if not np.all(np.isfinite(f)):
         return samples, 0, x, NOT_FINITE, 0.0, 0, 0, 0, 0
-    jac = kernel.jacobian(x, inverse_mass, stiffness, damping, wheelsets, g, p,
+    jac = kernel.jacobian(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p,
                           JACOBIAN_STEP)
     n_refreshes = 0
     if logging:
@@ -139,7 +139,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, g, p, dura
         if step != h:
             lu, order = _iteration_matrix(jac, step)
         x_new, error = _step(x, f, step, jac, lu, order, inverse_mass, stiffness,
-                             damping, wheelsets, g, p)
+                             damping, wheelsets, elements, g, p)
         norm = _error_norm(error, x, x_new, rtol, atol)
         if not np.isfinite(norm):
             norm = 1e10
@@ -149,7 +149,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, g, p, dura
             h = step * factor
             lu, order = _iteration_matrix(jac, h)
             continue
-        f_new = kernel.derivatives(x_new, inverse_mass, stiffness, damping, wheelsets,
+        f_new = kernel.derivatives(x_new, inverse_mass, stiffness, damping, wheelsets, elements,
                                    g, p)
         while n_samples < sample_times.size and sample_times[n_samples] <= t + step:
             theta = (sample_times[n_samples] - t) / step
@@ -171,7 +171,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, g, p, dura
                 refresh_log[n_refreshes] = x
                 n_refreshes += 1
         if refresh:
-            jac = kernel.jacobian(x, inverse_mass, stiffness, damping, wheelsets, g, p,
+            jac = kernel.jacobian(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p,
                                   JACOBIAN_STEP)
             since_refresh = 0
         proposed = min(step * factor, max_step)
@@ -185,7 +185,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, g, p, dura
 
 
 @njit(cache=True)
-def replay_batch(starts, inverse_mass, stiffness, damping, wheelsets, g, p, duration,
+def replay_batch(starts, inverse_mass, stiffness, damping, wheelsets, elements, g, p, duration,
                  step_log, n_steps, refresh_log):
     """Integrate from each row of ``starts`` with the steps of a logged run
     (``integrate_logged``) instead of step-size control: the same step sizes and the same
@@ -205,8 +205,8 @@ def replay_batch(starts, inverse_mass, stiffness, damping, wheelsets, g, p, dura
     if last <= 0.0:
         status[:] = GRID_SHORT
         return xs, status
-    jac = kernel.jacobian(refresh_log[0], inverse_mass, stiffness, damping, wheelsets, g, p,
-                          JACOBIAN_STEP)
+    jac = kernel.jacobian(refresh_log[0], inverse_mass, stiffness, damping, wheelsets,
+                          elements, g, p, JACOBIAN_STEP)
     used = 1
     factored_h = -1.0
     lu, order = _iteration_matrix(jac, 1.0)
@@ -218,15 +218,16 @@ def replay_batch(starts, inverse_mass, stiffness, damping, wheelsets, g, p, dura
         for j in range(n):
             if status[j] != FINISHED:
                 continue
-            f = kernel.derivatives(xs[j], inverse_mass, stiffness, damping, wheelsets, g, p)
+            f = kernel.derivatives(xs[j], inverse_mass, stiffness, damping, wheelsets,
+                                   elements, g, p)
             if not np.all(np.isfinite(f)):
                 status[j] = NOT_FINITE
                 continue
             xs[j] = _step(xs[j], f, h, jac, lu, order, inverse_mass, stiffness, damping,
-                          wheelsets, g, p)[0]
+                          wheelsets, elements, g, p)[0]
         if step_log[k, 1] > 0.0:
             jac = kernel.jacobian(refresh_log[used], inverse_mass, stiffness, damping,
-                                  wheelsets, g, p, JACOBIAN_STEP)
+                                  wheelsets, elements, g, p, JACOBIAN_STEP)
             used += 1
             factored_h = -1.0
     return xs, status

@@ -1,10 +1,19 @@
 """Compiled right-hand side of an assembled vehicle with nonlinear wheel/rail forces (issue 25).
 
 One kernel for every family: the suspension of ``solver.assembly.model.VehicleModel`` enters
-as its assembled matrices (K, C_suspension: the elements are linear), and each wheelset's
+as its assembled matrices (K, C_suspension: the linear elements and the linear parts of the
+others), its nonlinear elements as rows e over q with a type code, and each wheelset's
 wheel/rail forces are nonlinear in its (y, ψ, ẏ, ψ̇):
 
-    q̇ = v,   M v̇ = -K q - C v + Σ_wheelsets Pᵀ (F_Y, M_Z)(y, ψ, ẏ, ψ̇; V).
+    q̇ = v,   M v̇ = -K q - C v - Σ_elements e f_e(e·q, e·v)
+                      + Σ_wheelsets Pᵀ (F_Y, M_Z)(y, ψ, ẏ, ψ̇; V).
+
+Elements (``solver.assembly.elements``; the type codes of ``solver.assembly.curving_kernel``):
+a clearance's stop (CLEARANCE), f = k_s (s - clip(s, -g, g)) at s = e·q, piecewise linear
+as the flange spring below; a friction surface (COULOMB), f = F tanh(ṡ/v_ε) at ṡ = e·v,
+Coulomb's law regularised over the slip velocity v_ε (its linear models' equivalent
+damper c_eq is then not in C). One row per element: (type, k_s or 0, g or F, 0 or v_ε, e);
+without rows the kernel is the one without elements, bitwise.
 
 Wheel/rail forces of one wheelset (MIT report App. C.2, C.3 with the geometry from a table
 and the creep saturated, App. G). Geometry as functions of y, linearly interpolated on a
@@ -44,6 +53,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from solver.assembly.curving_kernel import CLEARANCE
 from solver.creep.compiled import COMPILED_LAWS, patch_creep
 
 # Entries of the parameter vector ``p``.
@@ -130,12 +140,36 @@ def wheelset_forces(y, psi, ydot, psidot, g, p):
 
 
 @njit(cache=True)
-def derivatives(x, inverse_mass, stiffness, damping, wheelsets, g, p):
+def element_force(row, q, v):
+    """(f, df/ds, df/dṡ) of the element of ``row`` (module docstring) at q, v."""
+    kind, n = int(row[0]), q.size
+    if kind == CLEARANCE:
+        stretch, gap = 0.0, row[2]
+        for i in range(n):
+            stretch += row[4 + i] * q[i]
+        if stretch > gap:
+            return row[1] * (stretch - gap), row[1], 0.0
+        if stretch < -gap:
+            return row[1] * (stretch + gap), row[1], 0.0
+        return 0.0, 0.0, 0.0
+    rate = 0.0
+    for i in range(n):
+        rate += row[4 + i] * v[i]
+    t = np.tanh(rate / row[3])
+    return row[2] * t, 0.0, row[2] * (1.0 - t * t) / row[3]
+
+
+@njit(cache=True)
+def derivatives(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p):
     """ẋ = (v, M⁻¹Q) of the state x = (q, v); ``wheelsets`` holds each wheelset's indices
-    of y and ψ among the n coordinates."""
+    of y and ψ among the n coordinates, ``elements`` the element rows."""
     n = stiffness.shape[0]
     q, v = x[:n], x[n:]
     force = -(stiffness @ q) - damping @ v
+    for e in range(elements.shape[0]):
+        f = element_force(elements[e], q, v)[0]
+        for i in range(n):
+            force[i] -= elements[e, 4 + i] * f
     for w in range(wheelsets.shape[0]):
         iy, ipsi = wheelsets[w, 0], wheelsets[w, 1]
         fy, mz = wheelset_forces(q[iy], q[ipsi], v[iy], v[ipsi], g, p)
@@ -164,14 +198,25 @@ def contact_block(x, n, iy, ipsi, g, p, step):
 
 
 @njit(cache=True)
-def jacobian(x, inverse_mass, stiffness, damping, wheelsets, g, p, step):
-    """∂ẋ/∂x: the suspension part exactly, each wheelset's contact by ``contact_block``."""
+def jacobian(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p, step):
+    """∂ẋ/∂x: the suspension and the elements exactly, each wheelset's contact by
+    ``contact_block``."""
     n = stiffness.shape[0]
     jac = np.zeros((2 * n, 2 * n))
     for k in range(n):
         jac[k, n + k] = 1.0
     jac[n:, :n] = -(inverse_mass @ stiffness)
     jac[n:, n:] = -(inverse_mass @ damping)
+    for e in range(elements.shape[0]):
+        _, slope, rate_slope = element_force(elements[e], x[:n], x[n:])
+        if slope == 0.0 and rate_slope == 0.0:
+            continue
+        row = elements[e, 4:]
+        pulled = inverse_mass @ row
+        for i in range(n):
+            for j in range(n):
+                jac[n + i, j] -= slope * pulled[i] * row[j]
+                jac[n + i, n + j] -= rate_slope * pulled[i] * row[j]
     for w in range(wheelsets.shape[0]):
         iy, ipsi = wheelsets[w, 0], wheelsets[w, 1]
         block = contact_block(x, n, iy, ipsi, g, p, step)

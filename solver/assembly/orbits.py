@@ -223,7 +223,7 @@ class AssembledOrbits:
         refresh_log = np.zeros((LOG_STEPS // integrator.JACOBIAN_REFRESH + 2, self.n_states))
         interval = self.duration(period)
         samples, n_samples, end, status, *_, n_steps, _ = integrator.integrate_logged(
-            x0, v.inverse_mass, v.stiffness, v.damping, v.wheelsets, self.geometry, p,
+            x0, v.inverse_mass, v.stiffness, v.damping, v.wheelsets, v.elements, self.geometry, p,
             interval, np.linspace(0.0, interval, PEAK_SAMPLES), self.rtol, self.atol,
             min(5e-3, period / 40.0), step_log, refresh_log)
         if status != integrator.FINISHED:
@@ -240,8 +240,8 @@ class AssembledOrbits:
         """(end states, status per start) of the replays of ``run`` from ``starts``."""
         v = self.vehicle
         ends, status = integrator.replay_batch(
-            starts, v.inverse_mass, v.stiffness, v.damping, v.wheelsets, self.geometry, p,
-            self.duration(period), run.step_log, run.n_steps, run.refresh_log)
+            starts, v.inverse_mass, v.stiffness, v.damping, v.wheelsets, v.elements,
+            self.geometry, p, self.duration(period), run.step_log, run.n_steps, run.refresh_log)
         return np.asarray(ends), np.asarray(status)
 
     def _replayed_ends(self, run: AssembledRun, starts: np.ndarray, p: np.ndarray,
@@ -254,7 +254,7 @@ class AssembledOrbits:
     def derivatives(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         v = self.vehicle
         return np.asarray(kernel.derivatives(x, v.inverse_mass, v.stiffness, v.damping,
-                                             v.wheelsets, self.geometry, p))
+                                             v.wheelsets, v.elements, self.geometry, p))
 
     def evaluate(self, u: np.ndarray, mode: np.ndarray, grid: AssembledRun | None = None
                  ) -> tuple[AssembledRun, np.ndarray]:
@@ -288,8 +288,8 @@ class AssembledOrbits:
         times = np.linspace(0.0, SECTION_RUN, SECTION_SAMPLES)
         samples, n_samples, _, status, *_ = integrator.integrate(
             np.asarray(attractor.state, dtype=float), v.inverse_mass, v.stiffness, v.damping,
-            v.wheelsets, self.geometry, v.kernel_parameters(attractor.speed), SECTION_RUN,
-            times, self.rtol, self.atol, min(5e-3, self.hopf_period / 40.0))
+            v.wheelsets, v.elements, self.geometry, v.kernel_parameters(attractor.speed),
+            SECTION_RUN, times, self.rtol, self.atol, min(5e-3, self.hopf_period / 40.0))
         if status != integrator.FINISHED:
             raise ShootingError(f"the attractor's run failed: "
                                 f"{integrator.STATUS_MESSAGES[status]}")

@@ -15,12 +15,13 @@ a constraint: the reading recorded in docs/validation.md, "Ch. 7 families") and 
 and the carbody's weight above the centre plate as -W_c·h_c on its roll (MIT E-16).
 Friction (docs/validation.md, "Coulomb and clearance elements"), as Coulomb elements of
 ``solver.assembly.elements`` that the linear models take as the spec's equivalent viscous
-dampers (in the spring nests and the centre-plate yaw above) and the curving equilibrium at
-their stick/slip state: the snubber wedges' friction F per nest in the nest's lateral path
-(bolster end against side frame, in parallel with k_sy), the centre-plate friction torque
-between bolster and carbody (in parallel with k_sψ), both rigid while they stick
-(:data:`RIGID_STICK`); with ``secondary.warp_breakaway_moment`` the warp k_w in series with
-the wedges' slip at M_w.
+dampers c_eq (the elements carry them; the wedges' vertical c_eq stays in the nests'
+vertical dampers), the curving equilibrium at their stick/slip state and the nonlinear
+kernel, with ``NonlinearContact.friction_velocity``, as regularised Coulomb friction: the
+snubber wedges' friction F per nest in the nest's lateral path (bolster end against side
+frame, in parallel with k_sy), the centre-plate friction torque between bolster and
+carbody (in parallel with k_sψ), both rigid while they stick (:data:`RIGID_STICK`); with
+``secondary.warp_breakaway_moment`` the warp k_w in series with the wedges' slip at M_w.
 Heights: the spec gives only h_c, so the trucks' elements are at one height and the carbody
 c.g. h_c above it. Wheel/rail: the App. C blocks of ``solver.stability.wheelrail``.
 """
@@ -114,16 +115,18 @@ def _truck(spec: ThreePieceFreightCarSpec, truck: int, sign: int, carbody: Body
             elements.append(rotational_spring_damper(
                 f"{wheelset.name}.adapter{side(sigma)}.yaw", wheelset, frame, Z,
                 p.yaw_stiffness, p.yaw_damping))
+        wedges = s.snubber
         elements += bushing(f"{bolster.name}.nest{side(sigma)}", bolster.point(0.0, sigma * d),
                             frame.point(),
                             (s.longitudinal_stiffness, s.lateral_stiffness, s.vertical_stiffness),
-                            (s.longitudinal_damping, s.nest_lateral_damping,
+                            (s.longitudinal_damping,
+                             s.nest_lateral_damping if wedges is None else s.lateral_damping,
                              s.nest_vertical_damping))
-        if s.snubber is not None:
+        if wedges is not None:
             elements.append(_friction(
                 f"{bolster.name}.wedges{side(sigma)}",
                 spring_damper("", bolster.point(0.0, sigma * d), frame.point(), Y, 0.0),
-                s.snubber.friction_force))
+                wedges.friction_force, wedges.equivalent_damping))
     warp = rotational_spring_damper(f"{bolster.name}.warp", bolster, frames[0], Z,
                                     s.warp_stiffness, s.warp_damping)
     if s.warp_breakaway_moment is not None:
@@ -133,10 +136,10 @@ def _truck(spec: ThreePieceFreightCarSpec, truck: int, sign: int, carbody: Body
     return wheelsets, [*frames, bolster], elements + _center_plate(spec, bolster, carbody)
 
 
-def _friction(name: str, path: SpringDamper, limit: float) -> Coulomb:
+def _friction(name: str, path: SpringDamper, limit: float, damping: float) -> Coulomb:
     """A rigid friction surface of limit ``limit`` on ``path``'s deflection, in parallel
-    with the suspension there (its equivalent damping is already that suspension's)."""
-    return Coulomb(name, path.deflection, limit / RIGID_STICK, limit=limit,
+    with the suspension there, with its equivalent viscous damping c_eq."""
+    return Coulomb(name, path.deflection, limit / RIGID_STICK, damping, limit=limit,
                    stuck_in_linear_model=False)
 
 
@@ -145,15 +148,16 @@ def _center_plate(spec: ThreePieceFreightCarSpec, bolster: Body, carbody: Body
     """Centre-plate lateral pin and yaw, side bearers of one truck (under the carbody at
     the bolster's x)."""
     s, x = spec.secondary, bolster.location[0]
+    plate = s.center_plate_friction
     elements = [
         spring_damper(f"{bolster.name}.center_plate", bolster.point(), carbody.point(x, 0, 0),
                       Y, s.center_plate_lateral_stiffness),
         rotational_spring_damper(f"{bolster.name}.center_plate_yaw", bolster, carbody, Z,
-                                 s.yaw_stiffness, s.center_plate_yaw_damping),
+                                 s.yaw_stiffness, s.yaw_damping),
     ]
-    if s.center_plate_friction is not None:
+    if plate is not None:
         elements.append(_friction(f"{bolster.name}.center_plate_friction", elements[1],
-                                  s.center_plate_friction.friction_torque))
+                                  plate.friction_torque, plate.equivalent_damping))
     for sigma in SIDES:
         elements.append(spring_damper(
             f"{bolster.name}.side_bearer{side(sigma)}",

@@ -93,7 +93,8 @@ def test_the_orbit_is_mirror_symmetric_over_a_full_period(orbits):
     v = orbits.vehicle
     times = np.array([0.5 * period, period])
     samples, n, *_ = integrator.integrate(
-        x0, v.inverse_mass, v.stiffness, v.damping, v.wheelsets, orbits.geometry, p, period,
+        x0, v.inverse_mass, v.stiffness, v.damping, v.wheelsets, v.elements, orbits.geometry, p,
+        period,
         times, 1e-9, 1e-15, period / 200)
     size = np.max(np.abs(x0))
     assert n == 2
