@@ -1,8 +1,9 @@
 """Issue 26 speed targets: a vehicle curving solve of the assembled MIT truck (front and
 rear half-vehicle reductions, ``solver.assembly.mit.half_vehicle``) ≤ 2× today's App. H
 solve (``solver.curving.truck.TruckCurving``, front and rear) on the same contact model, and
-a locomotive or freight-car solve (whole vehicle on S1002/UIC60: the locomotives, Garg's
-three-piece car, the Kanoje wagon with its centre-plate breakaways) ≤ 5× the MIT truck's,
+a locomotive or freight-car solve (whole vehicle on S1002/UIC60: the locomotives, the
+six-axle one with its clearances too, Garg's three-piece car with its friction wedges and
+centre plates, the Kanoje wagon with its centre-plate breakaways) ≤ 5× the MIT truck's,
 read as the App. H vehicle solve (the ratio to the assembled MIT vehicle is given too). All
 cases are timed interleaved in one run (the machine is shared) in CPU time, model
 assembly included, the contact model (table, creep coefficients) built once beforehand as
@@ -25,6 +26,9 @@ from solver.curving.truck import TruckCurving
 
 FRICTION = 0.3
 REPEAT = 40
+ELEMENTS = {"primary.middle_axle_lateral_play": 0.01, "secondary.lateral_bump_stop_gap": 0.02,
+            "secondary.lateral_bump_stop_stiffness": 1.0e6}
+"""The clearances of tests/assembly/curving_cases.py's element cases."""
 
 
 def _mit() -> tuple[Callable[[], object], Callable[[], object]]:
@@ -44,10 +48,11 @@ def _mit() -> tuple[Callable[[], object], Callable[[], object]]:
     return app_h, assembled
 
 
-def _vehicle(preset: str, build: Callable[..., tuple[VehicleModel, list[Breakaway]]]
-             ) -> Callable[[], object]:
-    """One solve of ``preset``'s model and breakaway elements from ``build(spec)``."""
-    spec = presets.load(preset)
+def _vehicle(preset: str, build: Callable[..., tuple[VehicleModel, list[Breakaway]]],
+             overrides: dict[str, float] | None = None) -> Callable[[], object]:
+    """One solve of ``preset``'s model (with ``overrides``) and breakaway elements from
+    ``build(spec)``."""
+    spec = presets.load(preset).with_overrides(overrides or {})
     condition = curve(radius=300.0, cant_deficiency=0.1)
     shift = load_shift(build(spec)[0], condition.cant_deficiency,
                        spec.wheelset.contact_half_distance)
@@ -65,8 +70,11 @@ def run() -> list[dict]:
              _vehicle("locomotive-6axle", lambda spec: (locomotive.locomotive(spec), [])),
              "four-axle locomotive, 300 m, 0.1 rad, S1002/UIC60":
              _vehicle("locomotive-4axle", lambda spec: (locomotive.locomotive(spec), [])),
-             "three-piece freight car, 300 m, 0.1 rad, S1002/UIC60":
+             "three-piece freight car (wedges, centre plates), 300 m, 0.1 rad, S1002/UIC60":
              _vehicle("freight-three-piece", lambda spec: (three_piece.freight_car(spec), [])),
+             "six-axle locomotive with middle-axle play and bump stops, same":
+             _vehicle("locomotive-6axle", lambda spec: (locomotive.locomotive(spec), []),
+                      ELEMENTS),
              "Kanoje wagon (indian-freight-empty), 300 m, 0.1 rad, S1002/UIC60":
              _vehicle("indian-freight-empty", wagon.curving_model)}
     times = interleaved_medians([app_h, assembled, *cases.values()], REPEAT,
