@@ -110,7 +110,8 @@ preset has none: no published value; the 300 m curves warp the truck against it)
 BUMP_STOPS = (("secondary.lateral_bump_stop_gap", 0.02),
               ("secondary.lateral_bump_stop_stiffness", 1.0e6))
 """Secondary lateral bump stops of the checks: 20 mm gap, 1 MN/m (no published value; with
-2 MN/m the four-axle locomotive's continuation to 600 m at 0.1 rad ends at R = 604 m)."""
+2 MN/m the four-axle locomotive's continuation to 600 m at 0.1 rad stalls at R = 603 m in
+its wheelset 2's contact, docs/validation.md "Coulomb and clearance elements")."""
 MIDDLE_AXLE_PLAY = (("primary.middle_axle_lateral_play", 0.01),)
 """±10 mm lateral play of a three-axle truck's middle wheelset, for the checks."""
 ELEMENT_CASES = {
