@@ -194,10 +194,13 @@ def spec_contact(spec: AssembledSpec) -> NonlinearContact:
     return NonlinearContact(geometry="table" if has_table else "linear")
 
 
-def spec_vehicle(spec: AssembledSpec) -> NonlinearVehicle:
+def spec_vehicle(spec: AssembledSpec, friction_velocity: float | None = None
+                 ) -> NonlinearVehicle:
     """``NonlinearVehicle.of(spec, spec_contact(spec))``: the vehicle the family entry
-    points of ``solver.nonlinear`` run."""
-    return NonlinearVehicle.of(spec, spec_contact(spec))
+    points of ``solver.nonlinear`` run (``friction_velocity``: the contact's, default
+    None)."""
+    contact = replace(spec_contact(spec), friction_velocity=friction_velocity)
+    return NonlinearVehicle.of(spec, contact)
 
 
 def with_coefficients(spec: Any, coefficients: CentreCoefficients) -> Any:

@@ -167,10 +167,11 @@ def critical_speed(spec: AssembledSpec, options: NonlinearOptions = DEFAULT_OPTI
                    method: Literal["continuation", "ramp"] | None = None
                    ) -> NonlinearCriticalSpeed:
     """Nonlinear critical speed of an assembled family's ``spec`` on ``spec_vehicle(spec)``
-    (the spec's own geometry) with ``options``; ``method`` replaces
+    (the spec's own geometry, its friction surfaces as Coulomb friction with
+    ``options.friction_velocity``) with ``options``; ``method`` replaces
     ``options.nonlinear_method``: :func:`continuation_critical_speed` or
     :func:`ramp_critical_speed`."""
-    vehicle = spec_vehicle(spec)
+    vehicle = spec_vehicle(spec, options.friction_velocity)
     if (method or options.nonlinear_method) == "ramp":
         return ramp_critical_speed(vehicle, **options.ramp_arguments())
     return continuation_critical_speed(vehicle, options)

@@ -94,6 +94,13 @@ class NonlinearOptions(BaseModel):
         default=0.05, gt=0, le=5, description=(
             "bisection tolerance of the speed where the tracked hunting stops, m/s; a "
             "tracking that ends less than this below a fold leaves the fold as the answer"))
+    friction_velocity: MetersPerSecond | None = Field(
+        default=None, gt=0, le=1, description=(
+            "the assembled families: slip velocity v_ε over which their friction surfaces "
+            "(a three-piece truck's wedges and centre plates) run as Coulomb friction "
+            "F·tanh(ṡ/v_ε) instead of their equivalent viscous dampers, m/s (rad/s for a "
+            "centre plate); null: the dampers, as the linear models "
+            "(solver.assembly.nonlinear_kernel)"))
 
     def ramp_arguments(self) -> dict[str, Any]:
         """Keyword arguments of the ramp-down (``critical_speed.ramp_critical_speed``)."""

@@ -11,7 +11,13 @@ import pytest
 from solver import presets
 from solver.assembly import nonlinear_kernel as kernel
 from solver.assembly.curving_kernel import CLEARANCE, COULOMB
-from solver.assembly.nonlinear import NonlinearContact, NonlinearVehicle, simulate
+from solver.assembly.nonlinear import (
+    NonlinearContact,
+    NonlinearVehicle,
+    simulate,
+    spec_vehicle,
+)
+from solver.nonlinear.options import NonlinearOptions
 
 BUMP_STOPS = {"secondary.lateral_bump_stop_gap": 1.0,
               "secondary.lateral_bump_stop_stiffness": 1.0e6}
@@ -89,3 +95,15 @@ def test_friction_surfaces_run_as_coulomb_friction():
     assert np.abs(lateral[-40:]).max() < 1e-3
     with pytest.raises(ValueError, match="friction_velocity must be > 0"):
         NonlinearVehicle.of(spec, NonlinearContact(friction_velocity=0.0))
+
+
+def test_the_friction_velocity_is_a_nonlinear_option():
+    """``NonlinearOptions.friction_velocity`` (null by default) reaches the vehicle the
+    assembled critical speed runs (``spec_vehicle``); it must be positive."""
+    spec = presets.load("freight-three-piece")
+    assert NonlinearOptions(method="nonlinear").friction_velocity is None
+    assert spec_vehicle(spec).elements.shape[0] == 0
+    options = NonlinearOptions(method="nonlinear", friction_velocity=FRICTION_VELOCITY)
+    assert spec_vehicle(spec, options.friction_velocity).elements.shape[0] == 6
+    with pytest.raises(ValueError, match="friction_velocity"):
+        NonlinearOptions(method="nonlinear", friction_velocity=-1.0)
