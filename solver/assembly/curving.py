@@ -91,7 +91,7 @@ the four whole-vehicle families (docs/benchmarks.md, "Assembled curving")."""
 
 CLEARANCE_SMOOTHING = 1e-3
 """Width of a clearance stop's rounded corner past the gap, relative to the gap
-(``solver.assembly.element_laws``: the stop touches only past the gap, exactly)."""
+(``solver.assembly.curving_kernel``: the stop touches only past the gap, exactly)."""
 
 
 @dataclass(frozen=True)
