@@ -240,12 +240,10 @@ class AssembledCurving:
         elements = self._nonlinear
         element_rows: Array = self.model.rows([e.spring_deflection for e in elements]
                                               ).reshape(len(elements), self.n)
-        coulomb = [isinstance(e, Coulomb) for e in elements]
-        kinds = np.array([COULOMB if c else CLEARANCE for c in coulomb], dtype=np.int64)
-        k = np.array([e.stiffness if c else e.stop_stiffness  # type: ignore[attr-defined]
-                      for e, c in zip(elements, coulomb)])
-        limits = np.array([e.limit if c else e.gap  # type: ignore[attr-defined]
-                           for e, c in zip(elements, coulomb)])
+        codes = [_kernel_code(e) for e in elements]
+        kinds = np.array([code for code, _, _ in codes], dtype=np.int64)
+        k = np.array([stiffness for _, stiffness, _ in codes])
+        limits = np.array([limit for _, _, limit in codes])
         widths: Array = np.where(kinds == COULOMB, BREAKAWAY_SMOOTHING * np.maximum(limits, 1.0),
                           CLEARANCE_SMOOTHING * limits)
         return stiffness, element_rows, kinds, k, limits, widths
@@ -441,3 +439,14 @@ class AssembledCurving:
             state = "closed" if element.gap == 0 or element.closed(stretch) else "open"
             states.append(ElementState(element.name, "clearance", stretch, force, state))
         return tuple(states)
+
+
+def _kernel_code(element: SpringDamper) -> tuple[int, float, float]:
+    """The curving kernel's type code, stiffness and limit of a nonlinear element: a
+    Coulomb element's stick stiffness and slip limit F, a clearance's stop stiffness and
+    gap g."""
+    if isinstance(element, Coulomb):
+        return COULOMB, element.stiffness, element.limit
+    if isinstance(element, Clearance):
+        return CLEARANCE, element.stop_stiffness, element.gap
+    raise TypeError(f"element {element.name!r} is not a Coulomb or clearance element")
