@@ -353,7 +353,7 @@ ASSEMBLED_HUNTING = NonlinearBackend(
     _assembled_bifurcation, flange_events=False)
 ASSEMBLED_CURVING_FIELDS = frozenset({
     "degree_of_curve", "radius", "superelevation", "speed", "cant_deficiency",
-    "carbody_lateral_force", "misalignment", "buff_force", "coupler_distance"})
+    "carbody_lateral_force", "misalignment", "buff_force", "coupler_distance", "direction"})
 """What the whole assembled vehicle's curving equilibrium takes (``solver.curving.assembled``;
 not App. H's front/rear ``coupled`` option: the whole carbody is one body there)."""
 LOCOMOTIVE_CURVING_FIELDS = ASSEMBLED_CURVING_FIELDS | {"drive_torque"}

@@ -26,6 +26,13 @@ class Model(StrEnum):
     loco21 = "loco21"
 
 
+class Direction(StrEnum):
+    """Curve direction seen in the direction of travel (``solver.curving.CurveCondition``)."""
+
+    right = "right"
+    left = "left"
+
+
 class Truck(StrEnum):
     """Truck of the 6-DOF model."""
 

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from app.cli.choices import Units
+from app.cli.choices import Direction, Units
 from app.cli.output import Column, echo, print_table, quantity
 
 if TYPE_CHECKING:  # the command imports the solver lazily (start-up time); these are types
@@ -32,6 +32,9 @@ def curving_command(
     degree_of_curve: Annotated[float | None, typer.Option(
         help="Degree of curve D (0: tangent track)")] = None,
     radius: Annotated[str | None, typer.Option(help="Curve radius, e.g. '300 m'")] = None,
+    direction: Annotated[Direction, typer.Option(
+        help="Curve direction: right (the left rail outer, as MIT App. H) or left (the "
+             "mirror image: the right wheels flange)")] = Direction.right,
     superelevation: Annotated[str, typer.Option(
         help="Track cant, angle or height: '3 deg', '6 in' (sin θ = h / 1.524 m)")] = "0 rad",
     cant_deficiency: Annotated[str | None, typer.Option(
@@ -66,7 +69,8 @@ def curving_command(
                                              ("radius", radius)) if value is not None}
     try:
         condition = curving.CurveCondition(
-            **curve, superelevation=superelevation, cant_deficiency=cant_deficiency,
+            **curve, direction=direction.value, superelevation=superelevation,
+            cant_deficiency=cant_deficiency,
             speed=speed, drive_torque=drive_torque, buff_force=buff_force,
             carbody_lateral_force=carbody_lateral_force,
             coupler_distance=coupler_distance,
@@ -103,7 +107,10 @@ def _print_summary(result: CurvingResult, units: Units) -> None:
         curve = f"R = {result.radius:.1f} m"
     else:
         curve = f"{result.degree_of_curve:.2f}° curve"
+    if result.radius is not None and result.direction == "left":
+        curve += " (left-hand curve: the right wheels outer)"
     echo(f"{curve} at {speed}, cant deficiency {deficiency}")
     print_table(_trucks_columns(units), (
         [t.position, t.flanging_wheel_work, t.total_work, t.wheelsets[0].angle_of_attack,
-         t.wheelsets[0].lateral_excursion, t.wheels[0].l_over_v] for t in result.trucks), units)
+         t.wheelsets[0].lateral_excursion, result.flanging_wheel(k).l_over_v]
+        for k, t in enumerate(result.trucks)), units)

@@ -251,11 +251,12 @@ def curving_positions(result: CurvingResult, units: UnitSystem = "si") -> Figure
 
 
 def _curve_title(result: CurvingResult) -> str:
-    """The curve in words: tangent track, or its degree of curve (the MIT report's measure)
-    and radius."""
+    """The curve in words: tangent track, or its degree of curve (the MIT report's measure),
+    radius and direction when it is left-hand."""
     if result.radius is None:
         return "tangent track"
-    return f"{result.degree_of_curve:.1f}° curve (R = {result.radius:.0f} m)"
+    hand = "left-hand " if result.direction == "left" else ""
+    return f"{result.degree_of_curve:.1f}° {hand}curve (R = {result.radius:.0f} m)"
 
 
 def work_per_patch(result: CurvingResult, units: UnitSystem = "si") -> Figure:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any, cast
 
 import numpy as np
@@ -14,6 +15,7 @@ from solver.contact.tables import pair_table
 from solver.creep.compiled import law_index
 from solver.curving.condition import CurveCondition, Misalignment
 from solver.curving.contact import ContactArrays, CreepCoefficientSet
+from solver.curving.mirror import mirrored_coefficients, mirrored_result, mirrored_table
 from solver.curving.result import (
     ContactType,
     CurvingResult,
@@ -137,6 +139,15 @@ class ContactGeometry:
         table = spec.wheel_rail.constraint_table()
         return cls(spec.wheel_rail, table, creep_coefficient_set(spec, table),
                    ContactArrays.of(table), table.flange_contact_displacement())
+
+    @cached_property
+    def mirrored(self) -> ContactGeometry:
+        """The mirror image (``solver.curving.mirror``): the right wheel at y the left
+        wheel at -y; a left-hand curve on this geometry is the mirror of a right-hand one
+        on that."""
+        table = mirrored_table(self.table)
+        return ContactGeometry(self.wheel_rail, table, mirrored_coefficients(self.coefficients),
+                               ContactArrays.of(table), table.flange_contact_displacement())
 
 
 def contact_model(spec: VehicleSpec, condition: Curve | None = None,
@@ -264,14 +275,20 @@ def truck_curving(spec: VehicleSpec, condition: CurveCondition,
     contact geometry and the last equilibria from one point of a study to the next
     (:class:`Sweep`; it is updated). Raises
     :class:`solver.curving.truck.CurvingConvergenceError` if no equilibrium is found.
+
+    App. H's model curves right; a left-hand curve is the exact mirror image
+    (``solver.curving.mirror``): the right-hand curve solved with the mirrored misalignment
+    on the mirrored contact geometry, its result reflected.
     """
+    right = condition if condition.sign > 0 else condition.mirrored()
     track = curve(degree_of_curve=condition.degree_of_curve, radius=condition.radius,
                   superelevation=condition.superelevation,
                   cant_deficiency=condition.cant_deficiency, speed=condition.speed)
     sweep = Sweep() if sweep is None else sweep
     sweep.geometry = ContactGeometry.of(spec, sweep.geometry)
-    model = contact_model(spec, track, condition.drive_torque, sweep.geometry)
-    inputs = TruckInputs(misalignment=condition.misalignment.as_tuple(),
+    model = contact_model(spec, track, condition.drive_torque,
+                          sweep.geometry if condition.sign > 0 else sweep.geometry.mirrored)
+    inputs = TruckInputs(misalignment=right.misalignment.as_tuple(),
                          carbody_lateral_force=condition.carbody_lateral_force
                          + coupler_force(spec, condition, track))
     solve = _coupled_states if condition.coupled else _decoupled_states
@@ -279,13 +296,14 @@ def truck_curving(spec: VehicleSpec, condition: CurveCondition,
     sweep.starts.update({1: states[0].unknowns, -1: states[1].unknowns})
     trucks = [_truck_result(spec, track, position, state, model.drive_torque)
               for position, state in zip(("front", "rear"), states)]
-    return CurvingResult(
+    result = CurvingResult(
         radius=None if track.tangent else track.radius,
         degree_of_curve=track.degree_of_curve,
         cant_deficiency=track.cant_deficiency, speed=track.speed,
         flanging_wheel_work=trucks[0].flanging_wheel_work, total_work=trucks[0].total_work,
         trucks=trucks,
     )
+    return result if condition.sign > 0 else mirrored_result(result)
 
 
 def _decoupled_states(spec: VehicleSpec, condition: Curve, model: WheelsetContactModel,

@@ -12,7 +12,9 @@ every wheelset's spin equilibrium as App. H's (the contact model's ``drive_torqu
 buff force at the carbody ends as App. H's (:func:`coupler_force`). The
 Kanoje wagon's spec has its own idealised two-zone profile and friction 0.15 for its
 hunting model; its curving takes the same pair and friction as the other families, so that
-their rows compare. The vehicle curves right (the left wheel outer), as App. H.
+their rows compare. The vehicle curves right (the left wheel outer), as App. H, or left
+(``direction``: the equations' curvature, cant deficiency, load shift and outward forces
+change sign; the right wheels are the outer, flanging ones).
 """
 
 from __future__ import annotations
@@ -64,13 +66,14 @@ def analyze(spec: Any, model: VehicleModel, condition: CurveCondition, *,
                                                   "superelevation", "cant_deficiency",
                                                   "speed"}))
     sweep = Sweep() if sweep is None else sweep
+    sign = condition.sign
     shift = load_shift(model, track.cant_deficiency, spec.wheelset.contact_half_distance)
-    contact = _contact(sweep, spec.axle_load, shift, spec.wheel_rail.creep_law)
+    contact = _contact(sweep, spec.axle_load, sign * shift, spec.wheel_rail.creep_law)
     if condition.drive_torque:
         contact = replace(contact, drive_torque=condition.drive_torque)
     half_carbody = condition.carbody_lateral_force + coupler_force(spec, condition, track)
-    extra = {"carbody.lateral": 2 * half_carbody} if half_carbody else None
-    state = AssembledCurving(model, contact, track, breakaways=breakaways,
+    extra = {"carbody.lateral": 2 * sign * half_carbody} if half_carbody else None
+    state = AssembledCurving(model, contact, track, sign, breakaways=breakaways,
                              extra_forces=extra,
                              misalignment=wheelset_misalignment(model, condition.misalignment)
                              ).solve(start=sweep.starts.get(WHOLE_VEHICLE))
@@ -78,10 +81,11 @@ def analyze(spec: Any, model: VehicleModel, condition: CurveCondition, *,
         sweep.starts[WHOLE_VEHICLE] = state.unknowns
     per_truck = len(model.contacts) // 2
     trucks = [_truck_result(state, track, position, truck_frame, t, per_truck,
-                            contact.drive_torque)
+                            contact.drive_torque, sign)
               for t, position in ((1, "front"), (2, "rear"))]
     return CurvingResult(
-        family=spec.kind, radius=None if track.tangent else track.radius,
+        family=spec.kind, direction=condition.direction,
+        radius=None if track.tangent else track.radius,
         degree_of_curve=track.degree_of_curve, cant_deficiency=track.cant_deficiency,
         speed=track.speed, flanging_wheel_work=trucks[0].flanging_wheel_work,
         total_work=trucks[0].total_work, trucks=trucks,
@@ -109,14 +113,16 @@ def wheelset_misalignment(model: VehicleModel, misalignment: Misalignment
 
 
 def _truck_result(state: CurvingState, track: Curve, position: str, frame: str, truck: int,
-                  per_truck: int, drive_torque: float) -> TruckResult:
+                  per_truck: int, drive_torque: float, sign: int) -> TruckResult:
     """One truck's wheelsets (lead first) of the whole-vehicle equilibrium; the truck's
-    lateral and yaw are its frame body's track-relative coordinates."""
+    lateral and yaw are its frame body's track-relative coordinates; ``sign`` the curve
+    direction (+1 right: the left wheel outer)."""
+    outer = 0 if sign > 0 else 1
     wheelsets = state.wheelsets[(truck - 1) * per_truck:truck * per_truck]
     total = float(sum(w.patches.work.sum() for w in wheelsets))
     return TruckResult(
         position=position,
-        flanging_wheel_work=float(wheelsets[0].patches.work[0].sum()),
+        flanging_wheel_work=float(wheelsets[0].patches.work[outer].sum()),
         total_work=total, power=total * track.speed,
         truck_lateral=state.coordinates[f"{frame}{truck}.lateral"],
         truck_yaw=state.coordinates[f"{frame}{truck}.yaw"],
@@ -127,5 +133,6 @@ def _truck_result(state: CurvingState, track: Curve, position: str, frame: str, 
             primary_longitudinal_stroke=None) for w in wheelsets],
         wheels=[wheel_result(FRICTION, w, index + 1, side)
                 for index, w in enumerate(wheelsets) for side in (0, 1)],
-        power_balance_error=power_balance_error(wheelsets, track.curvature, drive_torque),
+        power_balance_error=power_balance_error(wheelsets, sign * track.curvature,
+                                                drive_torque),
         continuation_steps=state.continuation_steps)

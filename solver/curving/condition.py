@@ -61,6 +61,9 @@ CONDITION_AXES = {
 }
 """Fields a study may vary per point (``curve.<field>`` axes) and their SI units."""
 
+Direction = Literal["right", "left"]
+"""Which way the track curves, seen in the direction of travel (MIT App. H: right)."""
+
 COUNTERPARTS = {"degree_of_curve": "radius", "radius": "degree_of_curve",
                 "speed": "cant_deficiency", "cant_deficiency": "speed"}
 """Each of these gives the same quantity as its counterpart: setting one clears the other."""
@@ -83,6 +86,11 @@ class Misalignment(BaseModel):
     def as_tuple(self) -> tuple[float, float, float, float]:
         return (self.lead_lateral, self.lead_yaw, self.trailing_lateral, self.trailing_yaw)
 
+    def mirrored(self) -> Misalignment:
+        """The mirror image in the track's vertical centre plane: every lateral offset and
+        yaw changes sign."""
+        return Misalignment(**{name: -value for name, value in self.model_dump().items()})
+
 
 class CurveCondition(BaseModel):
     """The curve by degree or radius (tangent track: ``degree_of_curve: 0`` or ``radius:
@@ -100,6 +108,12 @@ class CurveCondition(BaseModel):
         default=None, gt=0, le=MAX_CURVE_RADIUS,
         description="Curve radius instead of a degree of curve, m (at most 1e6); null without "
                     "a degree of curve: tangent track")
+    direction: Direction = Field(
+        default="right",
+        description="Curve direction seen in the direction of travel: right (the left rail "
+                    "outer, as MIT App. H) or left (the mirror image: the right rail outer, "
+                    "its wheels the flanging ones); misalignment and results keep y positive "
+                    "to the left")
     superelevation: CantAngle = Field(
         default=0.0, ge=0, lt=0.5,
         description="Track cant θ, rad: an angle (\"3 deg\") or a height (\"3 in\"), "
@@ -118,8 +132,9 @@ class CurveCondition(BaseModel):
         description="Traction (+) or braking (-) torque on every wheelset, N·m")
     carbody_lateral_force: Newtons = Field(
         default=0.0, gt=-1e7, lt=1e7,
-        description="Lateral force on each half carbody, N (+ towards the outer, left rail "
-                    "of the right-hand curve; App. H's F_c)")
+        description="Lateral force on each half carbody, N (+ towards the outer rail: the "
+                    "left one of a right-hand curve, the right one of a left-hand curve; "
+                    "App. H's F_c)")
     buff_force: Newtons = Field(
         default=0.0, gt=-1e7, lt=1e7,
         description="Compressive (+) coupler force at each carbody end, N (pushes the ends "
@@ -129,7 +144,9 @@ class CurveCondition(BaseModel):
         description="Coupler pivot distance L_c from the carbody centre, m; null: 1.25 × the "
                     "truck-centre half distance")
     misalignment: Misalignment = Field(
-        default_factory=Misalignment, description="Wheelset misalignment (Fig. H.8)")
+        default_factory=Misalignment,
+        description="Wheelset misalignment (Fig. H.8; y positive to the left, yaw "
+                    "counter-clockwise, on curves of either direction)")
     coupled: bool = Field(
         default=False, description="Iterate the front/rear coupling through the carbody "
                                    "(App. H-1..H-3) instead of decoupled half-carbody models")
@@ -159,6 +176,19 @@ class CurveCondition(BaseModel):
     def tangent(self) -> bool:
         """Straight track (degree of curve 0)."""
         return self.degree_of_curve == 0
+
+    @property
+    def sign(self) -> int:
+        """+1 on a right-hand curve (κ > 0 in App. H.1.1's convention), -1 on a left-hand
+        one."""
+        return 1 if self.direction == "right" else -1
+
+    def mirrored(self) -> CurveCondition:
+        """The mirror image: the other direction, the misalignment mirrored; every other
+        field is measured from the curve (cant, cant deficiency and the lateral forces
+        towards its outer rail) and stays."""
+        return self.model_copy(update={"direction": "left" if self.sign > 0 else "right",
+                                       "misalignment": self.misalignment.mirrored()})
 
     def at(self, changes: dict[str, float]) -> CurveCondition:
         """The condition with some of :data:`CONDITION_AXES` replaced (a study point); a

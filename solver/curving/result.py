@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, computed_field
 
 ContactType = Literal["tread", "flange", "two-point"]
 """A wheel's contact: one point on the tread or the flange region, or two separate points."""
@@ -30,7 +30,9 @@ class WheelResult(BaseModel):
 
     wheelset: int = Field(description="Wheelset of the truck counted from its lead (1), "
                                       "rearwards")
-    side: Literal["left", "right"] = Field(description="left = outer (high) rail")
+    side: Literal["left", "right"] = Field(
+        description="Side seen in the direction of travel; the outer (high) rail's is the "
+                    "result's outer_side (left on a right-hand curve)")
     contact: ContactType = Field(description="Contact type")
     lateral_force: float = Field(description="Lateral force of the rail on the wheel, N (+ left)")
     vertical_force: float = Field(description="Vertical force of the rail on the wheel, N")
@@ -61,7 +63,8 @@ class TruckResult(BaseModel):
     assembled vehicle."""
 
     position: Literal["front", "rear"] = Field(description="Truck of the vehicle")
-    flanging_wheel_work: float = Field(description="Work at the lead wheelset's left wheel, N")
+    flanging_wheel_work: float = Field(
+        description="Work at the lead wheelset's outer wheel (left on a right-hand curve), N")
     total_work: float = Field(description="Work of all the truck's wheels, N (= J/m)")
     power: float = Field(description="Total work × speed, W")
     truck_lateral: float = Field(
@@ -74,7 +77,8 @@ class TruckResult(BaseModel):
         description="Secondary yaw torque on the truck, N·m; null for the whole assembled "
                     "vehicles, which do not report it yet")
     wheelsets: list[WheelsetResult] = Field(description="The truck's wheelsets, lead first")
-    wheels: list[WheelResult] = Field(description="1L, 1R, 2L, 2R (, 3L, 3R)")
+    wheels: list[WheelResult] = Field(description="1L, 1R, 2L, 2R (, 3L, 3R) on curves of "
+                                                  "either direction")
     power_balance_error: float = Field(
         description="|work - external power/V| / work over the wheelsets (F-33 check), -")
     continuation_steps: int = Field(description="Curvature steps the solver needed")
@@ -108,6 +112,9 @@ class CurvingResult(BaseModel):
     family: str = Field(default="generic-truck",
                         description="Spec kind of the vehicle (solver.families) that was solved")
 
+    direction: Literal["right", "left"] = Field(
+        default="right", description="Curve direction (lateral results: y positive to the "
+                                     "left on either)")
     radius: float | None = Field(description="Curve radius, m; null on tangent track")
     degree_of_curve: float = Field(description="D = 2 asin(50 ft / R), deg; 0 on tangent track")
     cant_deficiency: float = Field(description="φ_d, rad")
@@ -120,3 +127,15 @@ class CurvingResult(BaseModel):
         description="The whole assembled vehicle's Coulomb and clearance elements at their "
                     "state (friction wedges, centre plates, warp, axle play, bump stops); "
                     "null for App. H's trucks")
+
+    @computed_field(  # type: ignore[prop-decorator]  # pydantic's computed-field pattern; mypy does not type decorators over a property
+        description="Side of the outer (high) rail and so of the flanging wheels: left on "
+                    "a right-hand curve, right on a left-hand one")
+    @property
+    def outer_side(self) -> Literal["left", "right"]:
+        return "left" if self.direction == "right" else "right"
+
+    def flanging_wheel(self, truck: int = 0) -> WheelResult:
+        """The outer wheel of the lead wheelset of truck ``truck`` (0 front, 1 rear)."""
+        return next(w for w in self.trucks[truck].wheels
+                    if w.wheelset == 1 and w.side == self.outer_side)

@@ -165,7 +165,7 @@ def _curving_outputs(spec: SpecModel, curve: CurveCondition,
     return dict(
         flanging_wheel_work=result.flanging_wheel_work, total_work=result.total_work,
         lead_angle_of_attack=front.wheelsets[0].angle_of_attack,
-        flanging_wheel_l_over_v=front.wheels[0].l_over_v, power=front.power,
+        flanging_wheel_l_over_v=result.flanging_wheel().l_over_v, power=front.power,
         rear_flanging_wheel_work=rear.flanging_wheel_work, rear_total_work=rear.total_work,
         rear_power=rear.power,
     )

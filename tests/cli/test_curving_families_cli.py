@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 from typer.testing import CliRunner
 
 from app.cli import cli
@@ -39,3 +40,25 @@ def test_the_wagon_curves():
     assert result["family"] == "three-piece-freight"
     assert [len(t["wheelsets"]) for t in result["trucks"]] == [2, 2]
     assert 0 < result["flanging_wheel_work"] <= result["total_work"]
+
+
+def test_direction_left():
+    """``--direction left`` (issue 26): the mirror image, the right wheel flanging; a value
+    other than right or left is refused naming the option."""
+    runs = {direction: CliRunner().invoke(cli, ["curving", "locomotive-4axle", "--radius",
+                                                "300 m", "--direction", direction, "--json"])
+            for direction in ("right", "left")}
+    assert all(run.exit_code == 0 for run in runs.values()), runs
+    right, left = (json.loads(runs[d].output) for d in ("right", "left"))
+    assert (left["direction"], left["outer_side"]) == ("left", "right")
+    assert left["flanging_wheel_work"] == pytest.approx(right["flanging_wheel_work"], rel=1e-9)
+    assert (left["trucks"][0]["wheelsets"][0]["lateral_excursion"]
+            == pytest.approx(-right["trucks"][0]["wheelsets"][0]["lateral_excursion"],
+                             rel=1e-9))
+    table = CliRunner().invoke(cli, ["curving", "locomotive-4axle", "--radius", "300 m",
+                                     "--direction", "left"])
+    assert table.exit_code == 0, table.output
+    assert "left-hand curve" in table.output
+    bad = CliRunner().invoke(cli, ["curving", "locomotive-4axle", "--radius", "300 m",
+                                   "--direction", "up"])
+    assert bad.exit_code == 2 and "--direction" in bad.output

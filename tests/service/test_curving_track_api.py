@@ -50,3 +50,23 @@ def test_table_4_7_tangent_track_case_runs_over_http(live_server):
     assert http["radius"] is None and http["degree_of_curve"] == 0
     lead = http["trucks"][0]["wheelsets"][0]["lateral_excursion"] / INCH
     assert lead == pytest.approx(0.310, rel=0.03)
+
+
+def test_a_left_hand_curve_over_http_equals_the_cli(live_server):
+    """``direction: left`` (issue 26): the stored options keep it, the result says the
+    right wheels are outer, and it is the CLI's ``--direction left``."""
+    http = _http(live_server, {"degree_of_curve": 5, "direction": "left",
+                               "cant_deficiency": "2 in"})
+    cli_result = _cli("--degree-of-curve", "5", "--direction", "left",
+                      "--cant-deficiency", "2 in")
+    assert (http["direction"], http["outer_side"]) == ("left", "right")
+    assert http["trucks"][0]["wheelsets"][0]["lateral_excursion"] < 0
+    assert http["flanging_wheel_work"] == pytest.approx(cli_result["flanging_wheel_work"],
+                                                        rel=1e-6)
+
+
+def test_a_bad_direction_is_a_422_naming_the_field(live_server):
+    response = live_server.client.post("/analyses/curving", json={
+        "preset": "mit-ssr-new-loaded", "options": {"degree_of_curve": 5, "direction": "up"}})
+    assert response.status_code == 422, response.text
+    assert [e["field"] for e in response.json()["errors"]] == ["options.direction"]

@@ -138,13 +138,15 @@ export function headline(analysis) {
 /** Summary of one truck of a curving result. */
 export function truck(result, index) {
   const t = result.trucks[index];
+  // wheels: 1L, 1R, 2L, 2R (, 3L, 3R); the lead wheelset's outer wheel flanges
+  const flanging = t.wheels[result.outer_side === "right" ? 1 : 0];
   return {
     position: t.position,
     flangingWork: t.flanging_wheel_work,
     totalWork: t.total_work,
     power: t.power,
-    flangingLV: t.wheels[0].l_over_v,  // wheels: 1L, 1R, 2L, 2R (, 3L, 3R); 1L flanges
-    nadalLimit: t.wheels[0].nadal_limit,
+    flangingLV: flanging.l_over_v,
+    nadalLimit: flanging.nadal_limit,
     leadAngleOfAttack: t.wheelsets[0].angle_of_attack,
     // the truck's last wheelset (the third of a six-axle locomotive's truck)
     trailAngleOfAttack: t.wheelsets[t.wheelsets.length - 1].angle_of_attack,
@@ -154,6 +156,7 @@ export function truck(result, index) {
 /** The curve of a curving result: [label, quantity kind, SI value]. */
 export const curve = (r) => [
   ["Radius", "length", r.radius],
+  ["Direction", "text", r.direction === "left" ? "left-hand" : "right-hand"],
   ["Degree of curve", "degrees", r.degree_of_curve],
   ["Speed", "speed", r.speed],
   ["Cant deficiency", "angle", r.cant_deficiency],
