@@ -1,6 +1,9 @@
 """Issue 3 speed targets: submit latency under 50 concurrent clients (median ≤ 10 ms, p99 ≤
 50 ms), queue overhead per job (claim + result write ≤ 5 ms on SQLite), jobs/s drained by two
-workers on SQLite and PostgreSQL, and a 10,000-point stability study in ≤ 60 s.
+workers on SQLite and PostgreSQL, and a 10,000-point stability study in ≤ 60 s; /health's
+latency while 40 concurrent contact reports compute in the bounded pool (app/api/compute.py;
+slowest answer ≤ 0.3 s; tests/service/test_compute_pool.py checks that it answers and that
+the excess is refused).
 
 Everything runs as real processes on real databases in a temporary directory (PostgreSQL:
 a throw-away schema in database ``test`` on 127.0.0.1:5432, skipped if unreachable).
@@ -18,6 +21,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import uuid
 from collections.abc import Iterator
@@ -43,6 +47,11 @@ CLIENT_PAUSE_S = 0.2
 """Mean think time of a scripted client before each submission (exponentially distributed;
 50 clients then offer about 250 submissions/s; see docs/benchmarks.md)."""
 STABILITY = {"preset": "mit-conventional-new"}
+CONTACT_BURST = 40
+"""Concurrent POST /contact requests of the health-latency case."""
+CONTACT = {"wheel": "s1002", "rail": "uic60", "amplitude": ["3 mm"], "back_to_back": "1362 mm"}
+HEALTH_TARGET_S = 0.3
+"""Slowest /health answer wanted while the contact reports compute, s."""
 
 
 def _port() -> int:
@@ -169,6 +178,36 @@ def submit_latency(directory: Path) -> list[dict]:
     return rows
 
 
+def health_under_contact_burst(directory: Path) -> dict:
+    """/health polled every 20 ms while ``CONTACT_BURST`` concurrent POST /contact compute
+    in `raildyn serve`'s bounded pool (the pair's tables cached by one report first):
+    median and slowest answer, and how many reports were refused with 503."""
+    with _server(f"sqlite:///{directory / 'pool.db'}", directory) as url:
+        assert httpx.post(f"{url}/contact", json=CONTACT, timeout=60).status_code == 200
+        codes: list[int] = []
+
+        def post() -> None:
+            with httpx.Client(base_url=url, timeout=60) as client:
+                codes.append(client.post("/contact", json=CONTACT).status_code)
+
+        threads = [threading.Thread(target=post) for _ in range(CONTACT_BURST)]
+        for thread in threads:
+            thread.start()
+        latencies = []
+        with httpx.Client(base_url=url, timeout=10) as client:
+            while any(t.is_alive() for t in threads):
+                start = time.perf_counter()
+                assert client.get("/health").status_code == 200
+                latencies.append(time.perf_counter() - start)
+                time.sleep(0.02)
+        for thread in threads:
+            thread.join()
+    return {"case": f"/health during {CONTACT_BURST} concurrent POST /contact (S1002/UIC60)",
+            "median_s": statistics.median(latencies), "max_s": max(latencies),
+            "target_max_s": HEALTH_TARGET_S, "polls": len(latencies),
+            "refused_503": codes.count(503), "answered_200": codes.count(200)}
+
+
 def _enqueue_noops(database_url: str, count: int) -> None:
     db = Database(database_url)
     with db.write_session() as session:
@@ -257,6 +296,7 @@ def run() -> list[dict]:
     with tempfile.TemporaryDirectory(prefix="raildyn-bench-") as tmp:
         directory = Path(tmp)
         rows = submit_latency(directory)
+        rows.append(health_under_contact_burst(directory))
         rows.append(queue_overhead(directory))
         sqlite_url = f"sqlite:///{directory / 'drain.db'}"
         upgrade(sqlite_url)
