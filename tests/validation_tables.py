@@ -233,7 +233,7 @@ def _chapter_4_rows() -> list[Row]:
 
     rows = []
     for case in _chapter_4_cases_list():
-        ours, diff, aoa = work_cell(case, "rebuilt")
+        ours, diff, aoa = work_cell(case)
         rows.append((case.label, published_text(case), ours, diff, aoa))
     return rows
 

@@ -33,7 +33,7 @@ def mit_spec(preset: str = MIT_PRESET, overrides: dict[str, Any] | None = None) 
     """A Chapter 4 spec on its rebuilt table (k_px 5.0e5 lb/ft unless overridden)."""
     return presets.load(preset).with_overrides(
         {"primary.longitudinal_stiffness": 5.0e5 * LBF_PER_FT,
-         **geometry_overrides(preset, "rebuilt"), **(overrides or {})},
+         **geometry_overrides(preset), **(overrides or {})},
         hold_damping_ratio=True)
 
 

@@ -23,7 +23,7 @@ PRESET = "mit-conventional-new-loaded"
 
 def _work(law: str, overrides: dict, degree: float) -> str:
     spec = presets.load(PRESET).with_overrides(
-        {**overrides, **geometry_overrides(PRESET, "rebuilt"), "wheel_rail.creep_law": law},
+        {**overrides, **geometry_overrides(PRESET), "wheel_rail.creep_law": law},
         hold_damping_ratio=True)
     try:
         result = curving.analyze(spec, degree_of_curve=degree)
@@ -39,7 +39,7 @@ def markdown() -> str:
     for law in COMPILED_LAWS:
         spec = presets.load(PRESET).with_overrides(
             {"primary.longitudinal_stiffness": 5.0e5 * LBF_PER_FT,
-             **geometry_overrides(PRESET, "rebuilt"), "wheel_rail.creep_law": law},
+             **geometry_overrides(PRESET), "wheel_rail.creep_law": law},
             hold_damping_ratio=True)
         result = curving.analyze(spec, degree_of_curve=10)
         truck = result.trucks[0]

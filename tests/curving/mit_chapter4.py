@@ -5,8 +5,7 @@ All cases: the loaded car (`<preset>-loaded`, docs/validation.md "Which car Chap
 curves") on the MIT geometry rebuilt from the report's statements (built-in tables
 ``mit-new-aar-1-20`` / ``mit-heumann``, docs/validation.md "The MIT geometry rebuilt"),
 balanced running, rigid rails unless stated, front truck; the flanging wheel is the left
-(outer) wheel of the lead wheelset. ``geometry="profiles"`` gives the same cases on the
-reconstructed profile pairs of the presets, for comparison. 1 ft·lb/ft = 4.448 N.
+(outer) wheel of the lead wheelset. 1 ft·lb/ft = 4.448 N.
 
 The tables of docs/validation.md are generated from these cases:
 ``python -m tests.validation_tables``.
@@ -21,7 +20,6 @@ import numpy as np
 
 from solver import curving, presets
 from solver.curving import CurvingConvergenceError, CurvingResult
-from solver.presets import mit
 
 FT_LB_PER_FT = 4.4482216152605
 LBF = 4.4482216152605
@@ -43,30 +41,26 @@ class Case:
     overrides: dict = field(default_factory=dict)
     below: float | None = None  # published "less than" bound, ft·lb/ft
 
-    def result(self, geometry: str = "rebuilt") -> CurvingResult | str:
-        return _solve(self.preset, tuple(sorted(self.overrides.items())), self.degree, geometry)
+    def result(self) -> CurvingResult | str:
+        return _solve(self.preset, tuple(sorted(self.overrides.items())), self.degree)
 
 
 REBUILT = {"new": "mit-new-aar-1-20", "heumann": "mit-heumann"}
 """Built-in table of each preset wheel (solver.contact.mit_tables)."""
 
 
-def geometry_overrides(preset: str, geometry: str) -> dict:
-    """Overrides that put ``preset`` on the rebuilt table of its wheel (``geometry`` =
-    'rebuilt', the default of the loaded Heumann twins) or on its profile pair ('profiles')."""
+def geometry_overrides(preset: str) -> dict:
+    """Overrides that put ``preset`` on the rebuilt table of its wheel (the default of the
+    loaded Heumann twins)."""
     wheels = next(w for w in REBUILT if f"-{w}" in preset)
-    if geometry == "profiles":
-        return {"wheel_rail.geometry": None, "wheel_rail.rail_profile": "worn-rail",
-                "wheel_rail.wheel_profile": mit.WHEEL_RAIL[wheels]["wheel_profile"]}
     return {"wheel_rail.wheel_profile": None, "wheel_rail.rail_profile": None,
             "wheel_rail.geometry": {"source": "table", "builtin": REBUILT[wheels]}}
 
 
 @cache
-def _solve(preset: str, overrides: tuple, degree: float,
-           geometry: str = "rebuilt") -> CurvingResult | str:
+def _solve(preset: str, overrides: tuple, degree: float) -> CurvingResult | str:
     spec = presets.load(preset).with_overrides(
-        {**dict(overrides), **geometry_overrides(preset, geometry)}, hold_damping_ratio=True)
+        {**dict(overrides), **geometry_overrides(preset)}, hold_damping_ratio=True)
     try:
         return curving.analyze(spec, degree_of_curve=degree)
     except CurvingConvergenceError as exc:
@@ -132,12 +126,11 @@ TABLE_4_1 = {
 }
 
 
-def table_4_1_result(flexible: bool, geometry: str = "rebuilt") -> CurvingResult:
+def table_4_1_result(flexible: bool) -> CurvingResult:
     overrides = _kpx(5.0e5)
     if flexible:
         overrides["wheel_rail.rail_lateral_stiffness"] = FLEXIBLE_RAIL
-    result = _solve("mit-conventional-new-loaded", tuple(sorted(overrides.items())), 10,
-                    geometry)
+    result = _solve("mit-conventional-new-loaded", tuple(sorted(overrides.items())), 10)
     assert not isinstance(result, str), result
     return result
 
@@ -171,9 +164,9 @@ def published_text(case: Case) -> str:
     return f"< {case.below:g}" if case.below is not None else f"{case.published_work}"
 
 
-def work_cell(case: Case, geometry: str) -> tuple[str, str, str]:
-    """(ours, difference, lead angle of attack) of one case on one geometry."""
-    result = case.result(geometry)
+def work_cell(case: Case) -> tuple[str, str, str]:
+    """(ours, difference, lead angle of attack) of one case."""
+    result = case.result()
     if isinstance(result, str):
         return "no equilibrium", "—", "—"
     work = result.flanging_wheel_work / FT_LB_PER_FT
