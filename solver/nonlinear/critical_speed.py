@@ -48,7 +48,9 @@ stable branch of the bifurcation diagram, or the Hopf point if that branch reach
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import Literal, cast
 
 import numpy as np
@@ -148,11 +150,39 @@ def critical_speed(
     stretches and the tracking below them already start at its lowest cycles."""
     require_backend(spec, "wagon")
     chosen = method or options.nonlinear_method
-    ramp_options = options.ramp_arguments()
     if chosen == "ramp":
-        return ramp_critical_speed(spec, **ramp_options)
+        return ramp_critical_speed(spec, **options.ramp_arguments())
     if chosen != "continuation":
         raise ValueError("method must be 'continuation' or 'ramp'")
+    with shared_releases():
+        return _continuation(spec, options)
+
+
+_RELEASES: ContextVar[dict[float, SimulationResult] | None] = ContextVar("releases",
+                                                                          default=None)
+"""The releases settled so far in this :func:`shared_releases` block, by speed (None
+outside one)."""
+
+
+@contextmanager
+def shared_releases() -> Iterator[None]:
+    """Within the block, a release at a speed where one has run already (``_release_below``
+    of one spec) reuses that run instead of repeating it: where the tracked hunting stops,
+    ``track_hunting`` releases ``release_offset`` below it looking for its own kind, and
+    ``coexisting_hunting`` releases at the same speed looking for the other kind (the same
+    16-s settling, ≈1 s of CPU). The runs are deterministic, so every result is the same to
+    the last bit."""
+    token = _RELEASES.set({})
+    try:
+        yield
+    finally:
+        _RELEASES.reset(token)
+
+
+def _continuation(spec: FreightWagonSpec, options: NonlinearOptions
+                  ) -> NonlinearCriticalSpeed:
+    """:func:`critical_speed`'s ``method="continuation"``."""
+    ramp_options = options.ramp_arguments()
     try:
         diagram = bifurcation_diagram(spec, stop_at_critical_speed=True, stability="folds")
     except ValueError as exc:  # no Hopf point to start from, or its first orbit failed
@@ -195,8 +225,9 @@ def coexisting_hunting(spec: FreightWagonSpec, speed: float, kind: HuntingKind,
     where it stops (``track_hunting``); None if the release decays, climbs the flange or
     hunts with the other kind, or the first long run leaves ``kind``.
 
-    The same probe as the one that looks for a lower attractor below a stable stretch
-    (``_release_below``), so the search costs one release more where it meets nothing. It is
+    The same probe as the one that looks for a lower attractor below a stable stretch or a
+    tracking (``_release_below``); within :func:`critical_speed` a release that the
+    tracking ran at the same speed is reused (:func:`shared_releases`). It is
     not a search over disturbances: on the preset this release climbs the flange while a
     carbody-sway release of 40–60 mm reaches body hunting from 20.86 m/s up
     (docs/validation.md, "Body hunting below the critical speed")."""
@@ -314,8 +345,15 @@ def _release_below(spec: FreightWagonSpec, speed: float, kind: HuntingKind,
     tracked hunting or a stable stretch ended), if it hunts there with ``kind``: another
     attractor; else None. At K_PX 3e7 N/m the release below the 2 Hz truck cycle's stretch
     (which ends at 40.8 m/s) lands on a 1.6 Hz flange cycle of the carbody's sway mode,
-    body hunting, which goes on down to ≈26 m/s (``coexisting_hunting``)."""
-    release, _ = settle_on_limit_cycle(spec, speed - options.release_offset)
+    body hunting, which goes on down to ≈26 m/s (``coexisting_hunting``). Inside
+    :func:`shared_releases` a release already settled at that speed is reused."""
+    at = speed - options.release_offset
+    settled = _RELEASES.get()
+    release = settled.get(at) if settled is not None else None
+    if release is None:
+        release, _ = settle_on_limit_cycle(spec, at)
+        if settled is not None:
+            settled[at] = release
     return _end_of(release, release.speed) if _hunts(release, kind) else None
 
 

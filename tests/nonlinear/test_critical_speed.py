@@ -241,3 +241,64 @@ def test_a_stretch_whose_hunting_below_decays_on_tracking_releases_below_its_end
     result = module._from_ramp(None, None, ramp, [], "truck")
     assert tracked == [40.86] and result.critical_speed == 40.96
     assert result.method == "continuation"
+
+
+def test_the_release_below_a_tracking_is_shared_with_the_coexisting_search(monkeypatch):
+    """Inside ``shared_releases`` (as ``critical_speed`` runs), the release where the
+    tracked truck hunting stops (40.70 m/s: at 40.60, body hunting) settles once, for
+    ``track_hunting`` (it does not hunt with its kind: the track ends) and for
+    ``coexisting_hunting`` (it does: the body hunting is tracked); outside, each settles."""
+    module = importlib.import_module("solver.nonlinear.critical_speed")
+    released = []
+
+    def release(spec, speed):
+        released.append(round(speed, 2))
+        return SimpleNamespace(speed=speed, final_state=np.zeros(1), final_mode=np.zeros(1),
+                               hunting_kind="body"), 16.0
+
+    def long_run_ramp(spec, start, kind, options):
+        end = 40.70 if kind == "truck" else 26.28
+        branch = [BranchPoint(speed=v, amplitude=0.008, frequency=2.0, persistent=True,
+                              flange_contacts=1, carbody_amplitude=0.05)
+                  for v in (start.speed, end)]
+        return NonlinearCriticalSpeed(critical_speed=end, linear_critical_speed=83.6,
+                                      branch=branch)
+
+    monkeypatch.setattr(module, "settle_on_limit_cycle", release)
+    monkeypatch.setattr(module, "_long_run_ramp", long_run_ramp)
+    start = Attractor(np.zeros(1), np.zeros(1), 40.73)
+
+    def search() -> float | None:
+        tracked = module.track_hunting(None, start, "truck")
+        found = module.coexisting_hunting(None, tracked.critical_speed, "body")
+        return None if found is None else found.lowest_speed
+
+    assert search() == 26.28 and released == [40.6, 40.6, 26.18]
+    released.clear()
+    with module.shared_releases():
+        assert search() == 26.28
+    assert released == [40.6, 26.18]
+
+
+def test_a_shared_release_is_the_release_run_again_to_the_last_bit(wagon):
+    """What makes sharing leave every result unchanged: the run a shared release keeps is
+    the release settled again from the same spec and speed, to the last bit, and each kind
+    gets from it what its own settling gives (the preset 0.1 m/s below 45.1 m/s: truck
+    hunting)."""
+    module = importlib.import_module("solver.nonlinear.critical_speed")
+    options = DEFAULT_OPTIONS
+    at = 45.1 - options.release_offset
+    fresh, _ = module.settle_on_limit_cycle(wagon, at)
+    with module.shared_releases():
+        found = {kind: module._release_below(wagon, 45.1, kind, options)
+                 for kind in ("truck", "body")}
+        shared = module._RELEASES.get()[at]
+    assert shared is not fresh
+    for name in ("t", "final_state", "final_mode"):
+        assert np.array_equal(getattr(shared, name), getattr(fresh, name)), name
+    assert shared.hunting_kind == fresh.hunting_kind == "truck"
+    for kind, attractor in found.items():
+        if fresh.hunting_kind == kind:
+            assert np.array_equal(attractor.state, fresh.final_state)
+        else:
+            assert attractor is None
