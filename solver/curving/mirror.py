@@ -99,7 +99,13 @@ def _truck(truck: TruckResult) -> TruckResult:
 def mirrored_result(result: CurvingResult) -> CurvingResult:
     """R of a curving result (module docstring): the other direction, every lateral and
     yaw quantity negated, each wheelset's wheels swapped (still listed left first); the
-    flanging wheel is the other side's, its work the same."""
+    flanging wheel is the other side's, its work the same. A result with ``elements`` (an
+    assembled vehicle's, which solves either direction itself) is refused: an element's
+    image and the sign of its deflection are the model's (a wedge on the left maps onto
+    the right one, a lateral or yaw deflection changes sign, a longitudinal one does not)."""
+    if result.elements is not None:
+        raise ValueError("a result with elements is not reflected here: solve the other "
+                         "direction (the elements' images are the assembled model's)")
     return result.model_copy(update={
         "direction": "left" if result.direction == "right" else "right",
         "trucks": [_truck(t) for t in result.trucks]})

@@ -15,7 +15,8 @@ from pydantic import ValidationError
 
 from solver import curving, presets
 from solver.assembly import mit
-from solver.assembly.curving import AssembledCurving, Breakaway
+from solver.assembly.curving import AssembledCurving
+from solver.assembly.elements import Breakaway
 from solver.curving import CurveCondition, CurvingResult
 from solver.curving.analysis import contact_model
 from solver.curving.mirror import mirrored_result
@@ -75,6 +76,18 @@ def _assert_mirror_image(left: CurvingResult, right: CurvingResult) -> None:
             assert wheel.contact == partner.contact
 
 
+def _assert_elements_mirrored(left: CurvingResult, right: CurvingResult) -> None:
+    """Each element of the left-hand curve has an image on the right-hand one of its type
+    and state, with a deflection and force of the same size (which one and its sign are
+    the model's: wedges left and right swap, lateral and yaw deflections change sign)."""
+    def sizes(result: CurvingResult) -> list[tuple[str, str, float, float]]:
+        return sorted((e.type, e.state, abs(e.force), abs(e.deflection))
+                      for e in result.elements or [])
+    for image, element in zip(sizes(left), sizes(right), strict=True):
+        assert image[:2] == element[:2]
+        assert image[2:] == pytest.approx(element[2:], rel=1e-8, abs=1e-12)
+
+
 @pytest.mark.parametrize("misalignment", [{}, MISALIGNMENT], ids=["aligned", "misaligned"])
 @pytest.mark.parametrize("preset", PRESETS)
 def test_a_left_curve_is_the_mirror_image(preset: str, misalignment: dict[str, float]) -> None:
@@ -90,6 +103,12 @@ def test_a_left_curve_is_the_mirror_image(preset: str, misalignment: dict[str, f
         radius=300, cant_deficiency=0.05, buff_force=1e5, direction="left",
         misalignment={name: -value for name, value in misalignment.items()}))
     _assert_mirror_image(left, right)
+    if right.elements is not None:  # the assembled families' Coulomb and clearance elements
+        assert left.elements is not None
+        with pytest.raises(ValueError, match="elements"):
+            mirrored_result(right)
+        _assert_elements_mirrored(left, right)
+        left, right = (r.model_copy(update={"elements": None}) for r in (left, right))
     reflected, solved = _flat(mirrored_result(right).model_dump()), _flat(left.model_dump())
     assert reflected.keys() == solved.keys()
     for path, value in solved.items():
