@@ -79,13 +79,22 @@ def _conforms(instance: object, component: str) -> None:
 
 
 def test_every_preset_is_sent_as_its_typed_family_spec(client):
-    """PresetOut.spec is the vehicle union (by kind), every field required and present."""
+    """PresetOut.spec is the vehicle union, one member per family configuration told apart
+    by its kind and, within the three-piece family, its truck_frame (the union has no
+    single-property discriminator since two configurations share a kind); every field
+    required and present, and each preset matches exactly one member's constants."""
+    schemas = DOCUMENT["components"]["schemas"]
+    members = [schemas[ref["$ref"].rsplit("/", 1)[1]]["properties"]
+               for ref in schemas["PresetOut"]["properties"]["spec"]["oneOf"]]
     names = [p["name"] for p in client.get("/presets").json()]
     for name in names:
         preset = client.get(f"/presets/{name}").json()
         _conforms(preset, "PresetOut")
-        assert preset["spec"]["kind"] in DOCUMENT["components"]["schemas"]["PresetOut"][
-            "properties"]["spec"]["discriminator"]["mapping"]
+        spec = preset["spec"]
+        matching = [m for m in members
+                    if all(spec.get(field) == m[field]["const"]
+                           for field in ("kind", "truck_frame") if field in m)]
+        assert len(matching) == 1, (name, spec["kind"])
 
 
 def test_request_schemas_leave_defaults_optional_and_responses_require_them():
