@@ -52,6 +52,10 @@ lint: $(VENV)/.test-installed
 # once per file; --no-loadscope-reorder hands the files out in collection order, which
 # tests/conftest.py starts with the longest (xdist's default, most tests first, started the
 # ~390-s one-test file last).
+# Two pytest workers per core: about a third of the suite's worker time is spent waiting on
+# live servers, worker processes and CLI subprocesses (docs/benchmarks.md, "Test suite
+# budget"), which the second worker on each core fills with another file's computation.
+PYTEST_WORKERS ?= $(shell echo $$((2 * $$(nproc))))
 test: $(VENV)/.test-installed typescript
 	@families=$$($(PY) -c 'from solver.warmup import FAMILIES; print(*FAMILIES)') || exit 1; \
 	pids=; for family in $$families; do \
@@ -61,7 +65,7 @@ test: $(VENV)/.test-installed typescript
 	for pid in $$pids; do wait $$pid || { cat $(VENV)/warmup-*.log; exit 1; }; done; \
 	for family in $$families; do grep -h "kernels ready" $(VENV)/warmup-$$family.log; done; \
 	test $$lint -eq 0
-	$(PY) -m pytest -q -n auto --dist loadfile --no-loadscope-reorder --durations=15
+	$(PY) -m pytest -q -n $(PYTEST_WORKERS) --dist loadfile --no-loadscope-reorder --durations=15
 
 # The TypeScript contract check's tools (tests/service/test_typescript.py), pinned by
 # tests/typescript/package-lock.json; without npm the check skips (it fails under CI=true).
@@ -74,7 +78,7 @@ $(TS_TOOLS): tests/typescript/package-lock.json
 
 # The unmarked tests only (no slow, no postgres): the quick loop while editing.
 test-fast: $(VENV)/.test-installed
-	$(PY) -m pytest -q -n auto --dist loadfile --no-loadscope-reorder -m "not slow and not postgres"
+	$(PY) -m pytest -q -n $(PYTEST_WORKERS) --dist loadfile --no-loadscope-reorder -m "not slow and not postgres"
 
 # Every benchmark module in turn; a failing module is reported and the
 # others still run (exit status 1 at the end if any failed).
