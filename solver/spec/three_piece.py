@@ -5,13 +5,16 @@ two bolsters, four side frames, four wheelsets. Element counts: primary (adapter
 per axlebox (two per wheelset), spring-nest elements per side (two per truck), warp,
 centre-plate yaw and side bearers per truck (side bearers per side). Friction snubbers and
 centre-plate friction can be given as a friction force (torque) and an amplitude; they enter
-as equivalent viscous dampers, c_eq = 4F/(πAω) (``solver.mechanics.friction``). Field names
+the linear models as equivalent viscous dampers, c_eq = 4F/(πAω)
+(``solver.mechanics.friction``), and the steady curving equilibrium as Coulomb elements: the
+centre-plate friction torque limits the centre-plate yaw torque, ``warp_breakaway_moment``
+the warp moment (docs/validation.md, "Coulomb and clearance elements"). Field names
 follow the MIT vehicle's where the element is the same. All values SI; unit strings accepted.
 """
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
@@ -140,6 +143,12 @@ class ThreePieceSecondary(SpecModel):
         default=0.0, ge=0, description="Side-bearer vertical damping per side, N·s/m")
     side_bearer_half_spacing: Length = Field(
         gt=0, description="Half the lateral distance between the side bearers, m")
+    warp_breakaway_moment: Torque | None = Field(
+        default=None, ge=0,
+        description="M_w, warp moment per truck at which the friction wedges slip (the "
+                    "bolster then turns against the side frames at M_w; below it the warp "
+                    "stiffness holds), N·m; null: the warp stays linear. Curving only: the "
+                    "linear models take the warp stiffness and damping")
 
     @property
     def nest_lateral_damping(self) -> float:
@@ -159,11 +168,20 @@ class ThreePieceSecondary(SpecModel):
 
 
 class ThreePieceFreightCarSpec(SpecModel):
-    """A four-axle freight car on two three-piece trucks (linear model freight25)."""
+    """A four-axle freight car on two three-piece trucks (linear model freight25): the
+    side-frame configuration of the three-piece freight family. The former kind
+    ``three-piece-freight-car`` is read as it for one release (``solver.families.
+    current_form``)."""
 
-    kind: Literal["three-piece-freight-car"] = Field(
-        default="three-piece-freight-car",
-        description="Spec family: freight car on three-piece trucks (Garg & Dukkipati 7.3)")
+    kind: Literal["three-piece-freight"] = Field(
+        default="three-piece-freight",
+        description="Spec family: freight car on three-piece trucks (solver.families)")
+    truck_frame: Literal["side-frames"] = Field(
+        default="side-frames",
+        description="Configuration of the three-piece family: side frames that warp (four "
+                    "side frames, warp restraint, side bearers; Garg & Dukkipati 7.3). A "
+                    "spec of the family must give it: without it the spec is the rigid-frame "
+                    "one")
     name: str = Field(default="custom", description="Label of the car")
     description: str = Field(default="", description="Free text, e.g. the source")
     carbody: CarbodyWithLading
@@ -186,6 +204,13 @@ class ThreePieceFreightCarSpec(SpecModel):
         "secondary.yaw_stiffness": "secondary.yaw_damping",
         "secondary.side_bearer_vertical_stiffness": "secondary.side_bearer_vertical_damping",
     }
+
+    @model_validator(mode="before")
+    @classmethod
+    def _former_kind(cls, data: Any) -> Any:
+        from solver.families import current_form
+
+        return current_form(data)
 
     @model_validator(mode="after")
     def _geometry_consistent(self) -> ThreePieceFreightCarSpec:
