@@ -27,7 +27,7 @@ from solver.assembly import nonlinear_integrator as integrator
 from solver.assembly import nonlinear_kernel as kernel
 from solver.assembly.bodies import POSE
 from solver.assembly.curving_kernel import CLEARANCE, COULOMB
-from solver.assembly.elements import Clearance, Coulomb, SpringDamper
+from solver.assembly.elements import Breakaway, Clearance, Coulomb, SpringDamper
 from solver.assembly.model import VehicleModel
 from solver.contact.geometry import LEFT, RIGHT, TREAD
 from solver.contact.table import CentreCoefficients, ConstraintTable
@@ -152,8 +152,12 @@ class NonlinearContact:
     ``wheel_rail.creep_law``); ``friction_velocity`` v_ε (m/s, or rad/s for a rotary
     surface): the model's friction surfaces (a three-piece truck's wedges, its centre plate)
     as Coulomb friction F·tanh(ṡ/v_ε) instead of their equivalent viscous dampers c_eq
-    (default None: c_eq, as the linear models). Clearances are always their
-    piecewise-linear stops; a breakaway (a spring with a limit) stays its spring.
+    (default None: c_eq, as the linear models), and its limited springs (a spring in series
+    with a slider: MIT's secondary yaw breakaway torque ``secondary.yaw_breakaway_torque``,
+    Garg's ``secondary.warp_breakaway_moment``) as elasto-plastic elements whose sliders
+    are states of their own (``nonlinear_kernel``, LIMITED_SPRING; v_ε does not enter
+    them); None: those stay their stuck springs. Clearances are always their
+    piecewise-linear stops.
     """
 
     geometry: Literal["linear", "table"] | ConstraintTable = "linear"
@@ -237,7 +241,7 @@ class NonlinearVehicle:
     elements: Array
     """The kernel's element rows (``nonlinear_kernel``): (type, k_s or 0, g or F, 0 or v_ε,
     e over q) per clearance with a stop and, with ``friction_velocity``, per friction
-    surface."""
+    surface, and (LIMITED_SPRING, k, F, slider index, e) per limited spring."""
 
     @classmethod
     def of(cls, spec: AssembledSpec, contact: NonlinearContact = NonlinearContact(),
@@ -258,6 +262,8 @@ class NonlinearVehicle:
             geometry = ContactGeometry.of_table(table, a, contact.flange_clearance)
         linear_spec = with_coefficients(spec, geometry.coefficients)
         model = assembled_model(linear_spec, assumptions, configuration)
+        if contact.friction_velocity is not None:
+            model = model.with_breakaways(_breakaways(linear_spec, model))
         elements = _element_rows(model, contact.friction_velocity)
         friction = {id(e) for e in model.elements if _is_friction(e, contact.friction_velocity)}
         suspension = VehicleModel(model.bodies, model.elements, (), model.order or ())
@@ -294,15 +300,35 @@ class NonlinearVehicle:
             self.kernel_parameters(speed))
         return result
 
+    @property
+    def sliders(self) -> list[str]:
+        """The limited springs whose slider positions end the state, in order."""
+        return [e.name for e in self.model.elements
+                if _is_limited(e, self.contact.friction_velocity)]
+
+    def require_orbit_states(self, analysis: str) -> None:
+        """ValueError naming ``analysis`` if the state has sliders: the periodic-orbit
+        shooting of ``solver.assembly.orbits`` takes x = (q, q') only."""
+        if self.sliders:
+            raise ValueError(f"{analysis} does not follow the sliders of the limited springs "
+                             f"{self.sliders} (friction_velocity set); use the ramp")
+
     def centred_displacement(self, lateral: float) -> Array:
         """State with every body moved laterally by ``lateral`` m, at rest relative to the
-        track (``VehicleModel.rigid_motion``)."""
-        return np.concatenate([self.model.rigid_motion(lateral, 0.0),
-                               np.zeros(len(self.model.dofs))])
+        track (``VehicleModel.rigid_motion``), every slider at 0."""
+        return self.with_sliders(np.concatenate([self.model.rigid_motion(lateral, 0.0),
+                                                 np.zeros(len(self.model.dofs))]))
+
+    def with_sliders(self, x: Array) -> Array:
+        """A state (q, q') of 2n with the sliders at 0 appended (unchanged without any)."""
+        result: Array = np.concatenate([x, np.zeros(len(self.sliders))])
+        return result
 
     def state_labels(self) -> list[str]:
-        """Coordinates, then ``<name>_velocity`` (the wagon's naming)."""
-        return [*self.model.dofs, *(f"{d}_velocity" for d in self.model.dofs)]
+        """Coordinates, then ``<name>_velocity`` (the wagon's naming), then
+        ``<limited spring>.slider`` (its slider's position z, the spring's units)."""
+        return [*self.model.dofs, *(f"{d}_velocity" for d in self.model.dofs),
+                *(f"{name}.slider" for name in self.sliders)]
 
     def carbody_energy_share(self, t: Array, velocities: Array, window: float) -> float | None:
         """The carbody's share of the kinetic energy ½ q'ᵀMq' over the final ``window`` s
@@ -326,18 +352,41 @@ def _is_friction(element: SpringDamper, friction_velocity: float | None) -> bool
             and not element.stuck_in_linear_model)
 
 
+def _is_limited(element: SpringDamper, friction_velocity: float | None) -> bool:
+    """A limited spring (a breakaway) run with its slider as a state."""
+    return (friction_velocity is not None and isinstance(element, Coulomb)
+            and element.stuck_in_linear_model and element.limit < np.inf)
+
+
+def _breakaways(spec: Any, model: VehicleModel) -> list[Breakaway]:
+    """The MIT vehicle's secondary yaw springs limited to its breakaway torque T_b (Fig.
+    H.7, ``secondary.yaw_breakaway_torque``; App. H's curving truck has it, the assembly's
+    linear springs do not); none for the other families (their limits are elements of
+    their assemblies)."""
+    if not isinstance(spec, VehicleSpec):
+        return []
+    return [Breakaway(e.name, spec.secondary.yaw_breakaway_torque) for e in model.elements
+            if e.name.endswith(".secondary_yaw")]
+
+
 def _element_rows(model: VehicleModel, friction_velocity: float | None) -> Array:
     """The kernel's element rows (``NonlinearVehicle.elements``): clearances with a gap and
-    a stop, and the friction surfaces when ``friction_velocity`` is given (> 0)."""
+    a stop, and when ``friction_velocity`` is given (> 0) the friction surfaces and the
+    limited springs (their sliders numbered in the model's order)."""
     if friction_velocity is not None and not friction_velocity > 0:
         raise ValueError(f"friction_velocity must be > 0 m/s, got {friction_velocity}")
     rows: list[tuple[int, float, float, float, SpringDamper]] = []
+    sliders = 0
     for e in model.elements:
         if isinstance(e, Clearance) and e.gap > 0 and e.stop_stiffness > 0:
             rows.append((CLEARANCE, e.stop_stiffness, e.gap, 0.0, e))
         elif _is_friction(e, friction_velocity):
             assert isinstance(e, Coulomb) and friction_velocity is not None
             rows.append((COULOMB, 0.0, e.limit, friction_velocity, e))
+        elif _is_limited(e, friction_velocity):
+            assert isinstance(e, Coulomb)
+            rows.append((kernel.LIMITED_SPRING, e.stiffness, e.limit, float(sliders), e))
+            sliders += 1
     n = len(model.dofs)
     table = np.zeros((len(rows), 4 + n))
     if rows:
@@ -396,14 +445,19 @@ def simulate(
     final ``window`` s (default a quarter of the run), amplitude floor 1 % of y_fc. Flange
     contact is a spring, so no flange events are recorded and a run never climbs.
     A spec is run as ``NonlinearVehicle.of(spec)`` (App. C's linear geometry, defaults).
-    Raises RuntimeError naming the time if the integration fails.
+    With limited springs (``NonlinearVehicle.sliders``) the state ends with their sliders;
+    an ``initial_state`` of 2n starts them at 0. Raises RuntimeError naming the time if the
+    integration fails.
     """
     if not isinstance(vehicle, NonlinearVehicle):
         vehicle = NonlinearVehicle.of(vehicle)
+    n = len(vehicle.model.dofs)
     if initial_state is None:
         x0 = vehicle.centred_displacement(initial_lateral_displacement)
     else:
         x0 = np.asarray(initial_state, dtype=float).copy()
+        if x0.size == 2 * n:
+            x0 = vehicle.with_sliders(x0)
     grid = np.arange(0.0, duration + 0.5 / sample_rate, 1.0 / sample_rate)
     grid = grid[grid <= duration]
     samples, n_samples, x, status, t_end, *_ = integrator.integrate(
@@ -424,7 +478,6 @@ def simulate(
     cycle = measure_oscillation(t, states[first], final, floor)
     carbody = (measure_oscillation(t, states["carbody.lateral"], final, floor)
                if "carbody.lateral" in states else None)
-    n = len(vehicle.model.dofs)
-    share = vehicle.carbody_energy_share(t, history[n:], final)
+    share = vehicle.carbody_energy_share(t, history[n:2 * n], final)
     return SimulationResult(speed, t, states, limit_cycle=cycle, carbody_cycle=carbody,
                             final_state=x, carbody_energy_share=share)

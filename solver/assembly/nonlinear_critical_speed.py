@@ -124,7 +124,14 @@ def continuation_critical_speed(vehicle: NonlinearVehicle,
                                 ) -> NonlinearCriticalSpeed:
     """Nonlinear critical speed of ``vehicle`` by continuation (module docstring), the
     ramp with ``options``' ramp arguments where the branch from the Hopf point does not
-    answer."""
+    answer, or at once (``declined["continuation"]`` saying why) for a vehicle with
+    sliders (``NonlinearVehicle.require_orbit_states``)."""
+    try:
+        vehicle.require_orbit_states("the continuation")
+    except ValueError as exc:
+        ramp = ramp_critical_speed(vehicle, **options.ramp_arguments())
+        return ramp.model_copy(update={"declined": {"continuation": str(exc),
+                                                    **ramp.declined}})
     declined: dict[str, str] = {}
     try:
         hopf = bifurcation_diagram(vehicle, stop_at_critical_speed=True, stability="folds")

@@ -48,35 +48,37 @@ STATUS_MESSAGES = {
 
 
 @njit(cache=True)
-def _iteration_matrix(jac, h):
-    """LU factors of I − hγJ reduced to the velocities: with J = [[0, I], [A, B]] and
-    c = hγ the stage (I − cJ) k = r gives k_q = r_q + c k_v and
-    (I − cB − c²A) k_v = r_v + cA r_q."""
-    n = jac.shape[0] // 2
+def _iteration_matrix(jac, h, n):
+    """LU factors of I − hγJ reduced to the states after the n coordinates q: with
+    w = (v, z) (z the kernel's sliders, often none), J = [[0, (I 0)], [A, B]] and c = hγ
+    the stage (I − cJ) k = r gives k_q = r_q + c k_v and (I − cB − c²(A 0)) k_w =
+    r_w + cA r_q."""
+    size = jac.shape[0] - n
     c = h * GAMMA
-    w = np.empty((n, n))
-    for row in range(n):
-        for col in range(n):
-            w[row, col] = -c * jac[n + row, n + col] - c * c * jac[n + row, col]
+    w = np.empty((size, size))
+    for row in range(size):
+        for col in range(size):
+            w[row, col] = -c * jac[n + row, n + col]
+            if col < n:
+                w[row, col] -= c * c * jac[n + row, col]
         w[row, row] += 1.0
     order = dense.lu_factor(w)
     return w, order
 
 
 @njit(cache=True)
-def _solve_stage(lu, order, jac, h, r):
+def _solve_stage(lu, order, jac, h, r, n):
     """k with (I − hγJ) k = r from the factors of ``_iteration_matrix``."""
-    n = jac.shape[0] // 2
     c = h * GAMMA
     reduced = r[n:].copy()
-    for row in range(n):
+    for row in range(reduced.size):
         total = 0.0
         for col in range(n):
             total += jac[n + row, col] * r[col]
         reduced[row] += c * total
-    k = np.empty(2 * n)
+    k = np.empty(r.size)
     dense.lu_solve(lu, order, reduced, k[n:])
-    k[:n] = r[:n] + c * k[n:]
+    k[:n] = r[:n] + c * k[n:2 * n]
     return k
 
 
@@ -89,7 +91,8 @@ def _step(x, f, h, jac, lu, order, inverse_mass, stiffness, damping, wheelsets, 
         stage_f = f if i == 0 else kernel.derivatives(
             stage_point(x, k, i), inverse_mass, stiffness, damping, wheelsets, elements, g, p)
         coupling = stage_coupling(k, i)
-        k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling))
+        k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling),
+                            stiffness.shape[0])
     return combine_stages(x, k)
 
 
@@ -126,7 +129,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, elements, 
         refresh_log[0] = x
         n_refreshes = 1
     t, h = 0.0, min(FIRST_STEP, max_step)
-    lu, order = _iteration_matrix(jac, h)
+    lu, order = _iteration_matrix(jac, h, stiffness.shape[0])
     n_samples, accepted, rejected, since_refresh = 0, 0, 0, 0
     while n_samples < sample_times.size and sample_times[n_samples] <= 0.0:
         samples[n_samples] = x
@@ -137,7 +140,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, elements, 
                     accepted if logging else 0, n_refreshes)
         step = min(h, duration - t)
         if step != h:
-            lu, order = _iteration_matrix(jac, step)
+            lu, order = _iteration_matrix(jac, step, stiffness.shape[0])
         x_new, error = _step(x, f, step, jac, lu, order, inverse_mass, stiffness,
                              damping, wheelsets, elements, g, p)
         norm = _error_norm(error, x, x_new, rtol, atol)
@@ -147,7 +150,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, elements, 
         if norm > 1.0:
             rejected += 1
             h = step * factor
-            lu, order = _iteration_matrix(jac, h)
+            lu, order = _iteration_matrix(jac, h, stiffness.shape[0])
             continue
         f_new = kernel.derivatives(x_new, inverse_mass, stiffness, damping, wheelsets, elements,
                                    g, p)
@@ -177,7 +180,7 @@ def integrate_logged(x0, inverse_mass, stiffness, damping, wheelsets, elements, 
         proposed = min(step * factor, max_step)
         if refresh or proposed > HOLD_FACTOR * step or proposed < step:
             h = proposed
-            lu, order = _iteration_matrix(jac, h)
+            lu, order = _iteration_matrix(jac, h, stiffness.shape[0])
         else:
             h = step
     return (samples, n_samples, x, FINISHED, t, accepted, rejected,
@@ -209,11 +212,11 @@ def replay_batch(starts, inverse_mass, stiffness, damping, wheelsets, elements, 
                           elements, g, p, JACOBIAN_STEP)
     used = 1
     factored_h = -1.0
-    lu, order = _iteration_matrix(jac, 1.0)
+    lu, order = _iteration_matrix(jac, 1.0, stiffness.shape[0])
     for k in range(n_steps):
         h = step_log[k, 0] if k < n_steps - 1 else last
         if h != factored_h:
-            lu, order = _iteration_matrix(jac, h)
+            lu, order = _iteration_matrix(jac, h, stiffness.shape[0])
             factored_h = h
         for j in range(n):
             if status[j] != FINISHED:

@@ -15,6 +15,24 @@ Coulomb's law regularised over the slip velocity v_ε (its linear models' equiva
 damper c_eq is then not in C). One row per element: (type, k_s or 0, g or F, 0 or v_ε, e);
 without rows the kernel is the one without elements, bitwise.
 
+A limited spring (LIMITED_SPRING: a stick stiffness k in series with a slider of limit F, a
+Coulomb element whose spring is in K: MIT's secondary yaw breakaway T_b, Garg's warp
+breakaway) carries the slider's position z as a state of its own, appended to x = (q, v, z),
+row (type, k, F, index of z, e). Its force is k(s - z) along s = e·q, i.e. the K q of its
+stuck spring and k z e beyond it, and the slider moves by the smooth elasto-plastic law of
+Bouc and Wen with β = γ = 1/2, A = 1 (Y.-K. Wen, "Method for random vibration of hysteretic
+systems", J. Eng. Mech. Div. ASCE 102(EM2), 1976, 249-263, eq. 2; with β = γ the
+elasto-plastic element of R. Bouc, 1967), written for the slider with ρ = k(s - z)/F:
+    ż = ṡ |ρ|^N   while loading (ṡ ρ > 0),   ż = 0 unloading,
+so the force k(s - z) obeys ḟ = k ṡ (1 - |ρ|^N) loading and k ṡ unloading: stuck (ż = 0) at
+|ρ| ≪ 1, approaching ±F as it slips, never past it (ḟ → 0 as |ρ| → 1), elastic again as
+soon as the deflection turns back; N → ∞ is the elastic-perfectly-plastic element
+(:data:`SLIDER_EXPONENT`). The slider's power f ż = F |ρ|^(N+1) max(ṡ sign ρ, 0) ≥ 0: it
+only dissipates. ż is continuous (Lipschitz) in the state, its ṡ-slope steps at ṡ = 0; no
+velocity regularisation enters, so a stuck slider holds a static force without creep.
+About centred running (ρ = 0) all of ż's derivatives vanish (N ≥ 2): the linearisation is
+the stuck spring's, K alone.
+
 Wheel/rail forces of one wheelset (MIT report App. C.2, C.3 with the geometry from a table
 and the creep saturated, App. G). Geometry as functions of y, linearly interpolated on a
 uniform grid: rolling-radius difference Δr = r_L - r_R, tread contact angles δ_L, δ_R,
@@ -53,7 +71,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from solver.assembly.curving_kernel import CLEARANCE
+from solver.assembly.curving_kernel import CLEARANCE, COULOMB
 from solver.creep.compiled import COMPILED_LAWS, patch_creep
 
 # Entries of the parameter vector ``p``.
@@ -65,6 +83,13 @@ GRAVITY_LOAD W/2 of F_g, T_g (0 without them) N; F11..F33 Kalker's coefficients 
 N·m², N) with the f12 sign applied; FRICTION μ; GYROSCOPIC g·I_wy kg·m²; FLANGE_CLEARANCE
 y_fc m; FLANGE_STIFFNESS k_f N/m; GRID_START, GRID_STEP the geometry grid's first node and
 spacing, m; ANGLE_*_CENTRE δ_s(0) rad; CREEP_LAW the law's index in CREEP_LAWS."""
+
+LIMITED_SPRING = max(COULOMB, CLEARANCE) + 1
+"""Type code of a limited spring's row (module docstring), beside ``curving_kernel``'s."""
+SLIDER_EXPONENT = 10.0
+"""N of the slider law (module docstring): the slip rate is |ρ|^N of the deflection rate,
+1e-3 at half the limit, 0.35 at 0.9 F (Wen 1976 fits n from 1 to ~20; larger N comes
+closer to the elastic-perfectly-plastic corner and makes the model stiffer there)."""
 
 CREEP_LAWS = COMPILED_LAWS
 """Names of the creep laws :func:`creep` dispatches to, by index (``solver.creep.compiled``:
@@ -160,14 +185,36 @@ def element_force(row, q, v):
 
 
 @njit(cache=True)
+def slider_rate(row, q, v, z):
+    """(ż, ∂ż/∂ρ, ∂ż/∂ṡ) of the slider of a limited spring's ``row`` at position z
+    (module docstring): ż = ṡ |ρ|^N loading, 0 unloading, ρ = k(e·q - z)/F."""
+    stretch, rate = 0.0, 0.0
+    for i in range(q.size):
+        stretch += row[4 + i] * q[i]
+        rate += row[4 + i] * v[i]
+    ratio = row[1] * (stretch - z) / row[2]
+    if rate * ratio <= 0.0:
+        return 0.0, 0.0, 0.0
+    power = abs(ratio) ** SLIDER_EXPONENT
+    return rate * power, rate * SLIDER_EXPONENT * power / ratio, power
+
+
+@njit(cache=True)
 def derivatives(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p):
-    """ẋ = (v, M⁻¹Q) of the state x = (q, v); ``wheelsets`` holds each wheelset's indices
-    of y and ψ among the n coordinates, ``elements`` the element rows."""
+    """ẋ = (v, M⁻¹Q, ż) of the state x = (q, v, z); ``wheelsets`` holds each wheelset's
+    indices of y and ψ among the n coordinates, ``elements`` the element rows, z the
+    sliders of the limited springs (module docstring; none: x = (q, v))."""
     n = stiffness.shape[0]
-    q, v = x[:n], x[n:]
+    q, v = x[:n], x[n:2 * n]
     force = -(stiffness @ q) - damping @ v
+    dx = np.empty(x.size)
     for e in range(elements.shape[0]):
-        f = element_force(elements[e], q, v)[0]
+        if int(elements[e, 0]) == LIMITED_SPRING:
+            slider = 2 * n + int(elements[e, 3])
+            f = -elements[e, 1] * x[slider]
+            dx[slider] = slider_rate(elements[e], q, v, x[slider])[0]
+        else:
+            f = element_force(elements[e], q, v)[0]
         for i in range(n):
             force[i] -= elements[e, 4 + i] * f
     for w in range(wheelsets.shape[0]):
@@ -175,9 +222,8 @@ def derivatives(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p):
         fy, mz = wheelset_forces(q[iy], q[ipsi], v[iy], v[ipsi], g, p)
         force[iy] += fy
         force[ipsi] += mz
-    dx = np.empty(2 * n)
     dx[:n] = v
-    dx[n:] = inverse_mass @ force
+    dx[n:2 * n] = inverse_mass @ force
     return dx
 
 
@@ -198,17 +244,36 @@ def contact_block(x, n, iy, ipsi, g, p, step):
 
 
 @njit(cache=True)
+def _limited_spring_jacobian(jac, x, inverse_mass, row, n):
+    """Add a limited spring's terms to ``jacobian``: its force k z e on v̇, its slider's
+    ż(ρ, ṡ) with ∂ρ/∂q = k e/F, ∂ρ/∂z = -k/F."""
+    slider = 2 * n + int(row[3])
+    stiffness, limit = row[1], row[2]
+    pulled = inverse_mass @ row[4:]
+    for i in range(n):
+        jac[n + i, slider] += stiffness * pulled[i]
+    _, ratio_slope, rate_slope = slider_rate(row, x[:n], x[n:2 * n], x[slider])
+    for j in range(n):
+        jac[slider, j] += ratio_slope * stiffness / limit * row[4 + j]
+        jac[slider, n + j] += rate_slope * row[4 + j]
+    jac[slider, slider] -= ratio_slope * stiffness / limit
+
+
+@njit(cache=True)
 def jacobian(x, inverse_mass, stiffness, damping, wheelsets, elements, g, p, step):
     """∂ẋ/∂x: the suspension and the elements exactly, each wheelset's contact by
     ``contact_block``."""
     n = stiffness.shape[0]
-    jac = np.zeros((2 * n, 2 * n))
+    jac = np.zeros((x.size, x.size))
     for k in range(n):
         jac[k, n + k] = 1.0
-    jac[n:, :n] = -(inverse_mass @ stiffness)
-    jac[n:, n:] = -(inverse_mass @ damping)
+    jac[n:2 * n, :n] = -(inverse_mass @ stiffness)
+    jac[n:2 * n, n:2 * n] = -(inverse_mass @ damping)
     for e in range(elements.shape[0]):
-        _, slope, rate_slope = element_force(elements[e], x[:n], x[n:])
+        if int(elements[e, 0]) == LIMITED_SPRING:
+            _limited_spring_jacobian(jac, x, inverse_mass, elements[e], n)
+            continue
+        _, slope, rate_slope = element_force(elements[e], x[:n], x[n:2 * n])
         if slope == 0.0 and rate_slope == 0.0:
             continue
         row = elements[e, 4:]

@@ -80,7 +80,8 @@ def small_amplitude_rates(vehicle: NonlinearVehicle, speed: float) -> tuple[floa
     """(Re s of the least-damped oscillatory eigenvalue of the linear system at ``speed``,
     the growth rate fitted to a run started on that mode at ``AMPLITUDE`` of the wheelsets'
     lateral: the projection of the history on the mode, log-linear over ≥ 3 periods or one
-    time constant, at most 8 s)."""
+    time constant, at most 8 s; a vehicle's sliders, if any, are left out of the
+    projection)."""
     linear = vehicle.linear_system().state_matrices(np.array([speed]))[0]
     eigenvalues, vectors = np.linalg.eig(linear)
     k = max((i for i in range(eigenvalues.size) if eigenvalues[i].imag > 0),
@@ -90,7 +91,8 @@ def small_amplitude_rates(vehicle: NonlinearVehicle, speed: float) -> tuple[floa
     duration = min(max(3 * 2 * np.pi / eigenvalues[k].imag, 1 / abs(rate)), 8.0)
     run = simulate(vehicle, speed, duration, initial_state=mode.real, rtol=1e-8, atol=1e-14,
                    max_step=2e-3, sample_rate=400.0)
-    history = np.array([run.states[label] for label in vehicle.state_labels()])
+    history = np.array([run.states[label]
+                        for label in vehicle.state_labels()[:vectors.shape[0]]])
     projection = np.linalg.inv(vectors)[k] @ history
     return rate, float(np.polyfit(run.t, np.log(np.abs(projection)), 1)[0])
 
