@@ -326,10 +326,14 @@ WAGON_HUNTING = NonlinearBackend(
     _wagon_bifurcation, flange_events=True)
 
 
-def _assembled_simulate(spec: Any, speed: float, duration: float, **options: Any) -> Any:
+def _assembled_simulate(spec: Any, speed: float, duration: float,
+                        friction_velocity: float | None = None, **options: Any) -> Any:
+    """``friction_velocity``: ``NonlinearOptions.friction_velocity`` (the friction surfaces
+    and limited springs as such, ``solver.assembly.nonlinear.NonlinearContact``)."""
     from solver.assembly import nonlinear
 
-    return nonlinear.simulate(nonlinear.spec_vehicle(spec), speed, duration, **options)
+    return nonlinear.simulate(nonlinear.spec_vehicle(spec, friction_velocity), speed,
+                              duration, **options)
 
 
 def _assembled_critical_speed(spec: Any, options: Any, method: Strategy | None) -> Any:
@@ -339,10 +343,14 @@ def _assembled_critical_speed(spec: Any, options: Any, method: Strategy | None) 
 
 
 def _assembled_bifurcation(spec: Any, speed_range: tuple[float, float] | None,
-                           **options: Any) -> Any:
+                           friction_velocity: float | None = None, **options: Any) -> Any:
+    """``friction_velocity`` as for ``_assembled_simulate``; a vehicle whose limited springs
+    then have sliders is refused (``NonlinearVehicle.require_orbit_states``)."""
     from solver.assembly import nonlinear, orbits
 
-    return orbits.bifurcation_diagram(nonlinear.spec_vehicle(spec), speed_range, **options)
+    vehicle = nonlinear.spec_vehicle(spec, friction_velocity)
+    vehicle.require_orbit_states("the bifurcation diagram")
+    return orbits.bifurcation_diagram(vehicle, speed_range, **options)
 
 
 ASSEMBLED_HUNTING = NonlinearBackend(

@@ -259,3 +259,27 @@ def test_the_breakaway_slips_at_its_torque_in_hunting():
     assert power.min() >= 0.0
     work = np.sum(power, axis=0)
     assert work.sum() > 0.0
+
+
+def test_simulate_and_the_bifurcation_diagram_take_the_friction_velocity(monkeypatch):
+    """``solver.nonlinear.simulate`` and ``bifurcation_diagram`` pass ``friction_velocity``
+    to the assembled vehicle: Garg's car runs its friction surfaces as Coulomb friction
+    (another history), the MIT vehicle carries its sliders; the diagram is given the
+    friction vehicle, and refused with sliders (the shooting does not carry them)."""
+    from solver import nonlinear
+    from solver.assembly import orbits
+
+    car, mit = presets.load("freight-three-piece"), presets.load("mit-conventional-new")
+    plain = nonlinear.simulate(car, 10.0, 0.5)
+    rubbing = nonlinear.simulate(car, 10.0, 0.5, friction_velocity=FRICTION_VELOCITY)
+    assert not np.array_equal(plain.states["wheelset1.lateral"],
+                              rubbing.states["wheelset1.lateral"])
+    run = nonlinear.simulate(mit, 40.0, 0.5, friction_velocity=FRICTION_VELOCITY)
+    assert "truck1.truck.secondary_yaw.slider" in run.states
+    given: list[NonlinearVehicle] = []
+    monkeypatch.setattr(orbits, "bifurcation_diagram",
+                        lambda vehicle, *args, **kwargs: given.append(vehicle))
+    nonlinear.bifurcation_diagram(car, friction_velocity=FRICTION_VELOCITY)
+    assert given[0].elements.shape[0] == 6
+    with pytest.raises(ValueError, match="sliders of the limited springs"):
+        nonlinear.bifurcation_diagram(mit, friction_velocity=FRICTION_VELOCITY)
