@@ -283,8 +283,17 @@ class NonlinearVehicle:
                    elements)
 
     def linear_system(self) -> LinearSystem:
-        """The assembled linear system this model linearises to about centred running."""
-        return self.model.linear_system()
+        """The assembled linear system this model linearises to about centred running: the
+        model's, its limited springs stuck; with ``friction_velocity`` the friction surfaces
+        there as the slope of F·tanh(ṡ/v_ε) at ṡ = 0, a damper F/v_ε (stuck: 8e6 N·s/m for
+        Garg's wedges at v_ε = 1e-3 m/s), not the equivalent c_eq of the linear models."""
+        linear = self.model.linear_system()
+        friction = self.elements[self.elements[:, 0] == COULOMB]
+        if not friction.size:
+            return linear
+        rows = friction[:, 4:]
+        damping = self.damping + rows.T @ ((friction[:, 2] / friction[:, 3])[:, None] * rows)
+        return replace(linear, damping_suspension=damping)
 
     def kernel_parameters(self, speed: float) -> Array:
         p = self.parameters.copy()

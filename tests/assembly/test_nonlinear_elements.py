@@ -220,6 +220,26 @@ def test_the_linearisation_is_the_stuck_spring_s():
     assert not np.any(jac[2 * n:])
 
 
+def test_the_friction_surfaces_linearise_stuck():
+    """With ``friction_velocity`` the kernel at centred running has the friction surfaces'
+    slope F/v_ε, and ``NonlinearVehicle.linear_system`` (what the ramp and the
+    continuation start from) is that linearisation, not the c_eq of the linear models:
+    Garg's car's Hopf point moves (27.18 → 22.73 m/s on S1002/UIC60, docs/validation.md)."""
+    spec = presets.load("freight-three-piece")
+    vehicle = NonlinearVehicle.of(spec, NonlinearContact(friction_velocity=FRICTION_VELOCITY))
+    n = len(vehicle.model.dofs)
+    speed = 25.0
+    jac = kernel.jacobian(np.zeros(2 * n), vehicle.inverse_mass, vehicle.stiffness,
+                          vehicle.damping, vehicle.wheelsets, vehicle.elements,
+                          vehicle.geometry.kernel_array(), vehicle.kernel_parameters(speed),
+                          1e-9)
+    linear = vehicle.linear_system().state_matrices(np.array([speed]))[0]
+    assert np.abs(jac - linear).max() <= 1e-6 * np.abs(linear).max()
+    viscous = NonlinearVehicle.of(spec).linear_system()
+    assert scan(vehicle.linear_system()).critical_speed != pytest.approx(
+        scan(viscous).critical_speed, rel=0.01)
+
+
 @pytest.mark.parametrize("ratio", [0.8, 1.2], ids=["below", "above"])
 def test_small_amplitude_runs_are_stuck_at_the_linear_eigenvalue(ratio: float):
     """vehicle15 with its sliders, started on the least-damped mode at 1e-5 m: it decays
