@@ -303,3 +303,25 @@ def test_simulate_and_the_bifurcation_diagram_take_the_friction_velocity(monkeyp
     assert given[0].elements.shape[0] == 6
     with pytest.raises(ValueError, match="sliders of the limited springs"):
         nonlinear.bifurcation_diagram(mit, friction_velocity=FRICTION_VELOCITY)
+
+
+def test_garg_s_warp_breakaway_is_a_limited_spring():
+    """With ``secondary.warp_breakaway_moment`` M_w and ``friction_velocity`` each truck's
+    warp spring carries a slider beside the six friction surfaces. No source gives M_w for
+    this car; the hunting at 1.2 × its linear critical speed warps each truck by 0.5 kN·m
+    of the stuck spring, so 200 N·m slips: every warp moment stays within M_w (1e-3) and
+    each slider moves by more than 2 M_w/k_w."""
+    limit = 200.0
+    spec = presets.load("freight-three-piece").with_overrides(
+        {"secondary.warp_breakaway_moment": limit})
+    vehicle = NonlinearVehicle.of(spec, NonlinearContact(friction_velocity=FRICTION_VELOCITY))
+    assert vehicle.sliders == ["bolster1.warp", "bolster2.warp"]
+    assert vehicle.elements.shape[0] == 8
+    critical = scan(vehicle.linear_system()).critical_speed
+    assert critical is not None
+    run = simulate(vehicle, BREAKAWAY_SPEED_RATIO * critical, 2.0,
+                   initial_lateral_displacement=0.005)
+    assert np.abs(_torques(vehicle, run.states)).max() <= limit * (1 + 1e-3)
+    stiffness = spec.secondary.warp_stiffness
+    for name in vehicle.sliders:
+        assert np.ptp(run.states[f"{name}.slider"]) > 2 * limit / stiffness
