@@ -300,22 +300,36 @@ def _locomotive(spec: Any, _truck: Any, assumptions: Assumptions) -> LinearModel
     return locomotive.locomotive(spec, assumptions).linear_system()
 
 
-def _wagon_simulate(spec: Any, speed: float, duration: float, **options: Any) -> Any:
+def _no_friction_velocity(friction_velocity: float | None) -> None:
+    """The wagon's 42-state model has its own friction wedges (Kanoje et al. 2017), so
+    ``NonlinearOptions.friction_velocity`` (the assembled families' friction elements) is a
+    ValueError rather than silently ignored."""
+    if friction_velocity is not None:
+        raise ValueError("friction_velocity applies to the assembled families' friction "
+                         "elements; the Kanoje wagon's 42-state model (three-piece-freight, "
+                         "truck_frame rigid) has its own friction wedges")
+
+
+def _wagon_simulate(spec: Any, speed: float, duration: float,
+                    friction_velocity: float | None = None, **options: Any) -> Any:
     from solver.nonlinear.simulation import simulate
 
+    _no_friction_velocity(friction_velocity)
     return simulate(spec, speed, duration, **options)
 
 
 def _wagon_critical_speed(spec: Any, options: Any, method: Strategy | None) -> Any:
     from solver.nonlinear.critical_speed import critical_speed
 
+    _no_friction_velocity(options.friction_velocity)
     return critical_speed(spec, options, method=method)
 
 
 def _wagon_bifurcation(spec: Any, speed_range: tuple[float, float] | None,
-                       **options: Any) -> Any:
+                       friction_velocity: float | None = None, **options: Any) -> Any:
     from solver.nonlinear.continuation import bifurcation_diagram
 
+    _no_friction_velocity(friction_velocity)
     return bifurcation_diagram(spec, speed_range, **options)
 
 

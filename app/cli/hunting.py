@@ -56,6 +56,10 @@ def hunting(
     plot: Annotated[Path | None, typer.Option(help="Write a figure here (.png or .svg)")] = None,
     csv: Annotated[Path | None, typer.Option(
         "--csv", help="Write the time history (or the ramp-down branch) as CSV here")] = None,
+    friction_velocity: Annotated[str | None, typer.Option(
+        help="Run an assembled family's friction surfaces and limited springs as Coulomb "
+             "friction with this slip velocity, e.g. '1 mm/s' (NonlinearOptions."
+             "friction_velocity); default: their equivalent viscous dampers")] = None,
     set_: Annotated[list[str] | None, typer.Option("--set", help="FIELD=VALUE override")] = None,
     units: Annotated[Units, typer.Option(help="Units of the summary, CSV and plot")] = Units.si,
     as_json: Annotated[bool, typer.Option(
@@ -64,24 +68,28 @@ def hunting(
 ) -> None:
     """Simulate a vehicle at one speed (limit cycle, flange contacts) or find its critical speed."""
     from solver import nonlinear
+    from solver.nonlinear.options import NonlinearOptions
     from solver.units import to_si
 
     spec, flange_events = _load(source, set_ or [])
     if method not in ("continuation", "ramp"):
         raise typer.BadParameter("use 'continuation' or 'ramp'", param_hint="--method")
     result: NonlinearCriticalSpeed | SimulationResult | BifurcationDiagram
+    friction = {} if friction_velocity is None else {
+        "friction_velocity": to_si(friction_velocity, "m/s")}
     try:
         if bifurcation:
-            result = nonlinear.bifurcation_diagram(spec, _speed_range(speed_range))
+            result = nonlinear.bifurcation_diagram(spec, _speed_range(speed_range), **friction)
             payload = result.model_dump()
         elif critical_speed:
             result = nonlinear.critical_speed(
-                spec, method="ramp" if method == "ramp" else "continuation")
+                spec, NonlinearOptions(**friction),
+                method="ramp" if method == "ramp" else "continuation")
             payload = result.model_dump()
         else:
             result = nonlinear.simulate(
                 spec, speed=to_si(speed, "m/s"), duration=to_si(duration, "s"),
-                initial_lateral_displacement=to_si(initial_displacement, "m"))
+                initial_lateral_displacement=to_si(initial_displacement, "m"), **friction)
             payload = {**result.summary(), "history": _history(result)}
     except ValueError as exc:
         raise typer.BadParameter(str(exc)) from None

@@ -99,8 +99,11 @@ class NonlinearOptions(BaseModel):
             "the assembled families: slip velocity v_ε over which their friction surfaces "
             "(a three-piece truck's wedges and centre plates) run as Coulomb friction "
             "F·tanh(ṡ/v_ε) instead of their equivalent viscous dampers, m/s (rad/s for a "
-            "centre plate); null: the dampers, as the linear models "
-            "(solver.assembly.nonlinear_kernel)"))
+            "centre plate), and their limited springs (a secondary yaw breakaway torque, a "
+            "warp breakaway moment) slip past their limit; the linearisation then has the "
+            "surfaces and springs stuck. null: the dampers and plain springs, as the linear "
+            "models (solver.assembly.nonlinear_kernel). The Kanoje wagon's model has its own "
+            "wedges and refuses it"))
 
     def ramp_arguments(self) -> dict[str, Any]:
         """Keyword arguments of the ramp-down (``critical_speed.ramp_critical_speed``)."""

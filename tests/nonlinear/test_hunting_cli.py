@@ -148,3 +148,20 @@ def test_critical_speed_names_its_kind_and_the_coexisting_hunting(monkeypatch):
     assert lines[1] == "truck hunting"
     assert lines[2] == ("body hunting below it: met at 40.86 m/s (carbody 53.6 mm), "
                         "stops at 26.39 m/s")
+
+
+def test_friction_velocity_runs_an_assembled_family_s_friction_and_is_refused_by_the_wagon():
+    """``--friction-velocity`` reaches the assembled kernel (Garg's car: its wedges and
+    centre plates as Coulomb friction, which changes the run) and is a clear error for the
+    Kanoje wagon, whose model has its own wedges, rather than being ignored."""
+    base = ["hunting", "freight-three-piece", "--speed", "25 m/s", "--duration", "1 s",
+            "--json"]
+    viscous = json.loads(CliRunner().invoke(cli, base).output)
+    coulomb = CliRunner().invoke(cli, [*base, "--friction-velocity", "1 mm/s"])
+    assert coulomb.exit_code == 0, coulomb.output
+    assert json.loads(coulomb.output)["history"] != viscous["history"]
+    refused = CliRunner().invoke(cli, ["hunting", "indian-freight-empty", "--duration", "1 s",
+                                       "--friction-velocity", "1 mm/s"])
+    assert refused.exit_code != 0
+    words = " ".join(re.sub("[│╭╮╰╯─]", " ", refused.output).split())
+    assert "has its own friction wedges" in words
