@@ -75,6 +75,11 @@ JUMP_LIMIT = 2.0
 """A corrected orbit farther than this many steps from its prediction is rejected."""
 NEWTON_TOLERANCE = 0.01
 """Corrector iterations on a fixed step grid stop at this fraction of the orbit tolerance."""
+ADAPTIVE_MEMORY = 4
+"""Adaptive runs ``_Continuation`` keeps for reuse: a step integrates the same start again
+(the first prediction from the Hopf point, then the corrector's first iterate; across a
+grazing the prediction for its flange onsets, then for its contact pattern's Jacobian, then
+as the corrector's first iterate). Each holds its step log (≈3 MB)."""
 MAX_TURN = math.radians(30.0)
 """Largest angle between successive tangents before a step is halved."""
 AMPLITUDE_UNKNOWN = int(np.flatnonzero(shooting.FREE == S.VELOCITY + shooting.SECTION)[0])
@@ -176,8 +181,14 @@ class _State:
     jacobian: np.ndarray
     run: OrbitRun | None
     arclength: float
-    fresh: bool = False
-    """``jacobian`` is a full finite-difference one (else Broyden-updated)"""
+    states: np.ndarray | None = None
+    """Scaled ∂H/∂x₀ that came with a full finite-difference ``jacobian`` (None: the
+    ``jacobian`` is Broyden-updated)"""
+
+    @property
+    def fresh(self) -> bool:
+        """``jacobian`` is a full finite-difference one (else Broyden-updated)."""
+        return self.states is not None
 
 
 _Outcome = tuple[np.ndarray, OrbitRun, int, np.ndarray]
@@ -208,6 +219,8 @@ class _Continuation:
         self.rtol, self.tolerance = rtol, tolerance
         self.symmetric = True
         """Orbits by the half-period map (R-symmetric), else by the full-period one"""
+        self.recent: dict[tuple[bytes, bytes, bytes, float, bool], shooting.HalfPeriod] = {}
+        """The last adaptive runs, oldest first (``_adaptive``)"""
         self.atol = 1e-3 * rtol * self.p[P.FLANGE_CLEARANCE]
         shape = (vector / vector[shooting.SECTION] * -1j).real
         centre = centred_state(self.p)
@@ -256,9 +269,23 @@ class _Continuation:
         if grid is not None and np.array_equal(start_mode, grid.mode):
             run = shooting.replayed(grid, x0, p, period)
         if run is None:
-            run = shooting.half_period(x0, start_mode, p, period, self.rtol, self.atol,
-                                       self.max_step(period), self.symmetric)
+            run = self._adaptive(x0, start_mode, p, period)
         return run, run.residual_state / self.scale
+
+    def _adaptive(self, x0: np.ndarray, mode: np.ndarray, p: np.ndarray, period: float
+                  ) -> shooting.HalfPeriod:
+        """``shooting.half_period`` from (x₀, modes) at p, or the same run if it is one of
+        the last ``ADAPTIVE_MEMORY`` (a deterministic function of its arguments, never
+        mutated: the result is the one a new run gives, bit for bit)."""
+        key = (x0.tobytes(), mode.tobytes(), p.tobytes(), period, self.symmetric)
+        run = self.recent.pop(key, None)
+        if run is None:
+            run = shooting.half_period(x0, mode, p, period, self.rtol, self.atol,
+                                       self.max_step(period), self.symmetric)
+        self.recent[key] = run
+        if len(self.recent) > ADAPTIVE_MEMORY:
+            del self.recent[next(iter(self.recent))]
+        return run
 
     @staticmethod
     def max_step(period: float) -> float:
@@ -619,7 +646,7 @@ class _Follower:
         if turned and step > self.min_step:
             return None
         arclength = current.arclength + float(np.linalg.norm(u - current.u))
-        return (_State(u, tangent, jac_new, run, arclength, states is not None), states,
+        return (_State(u, tangent, jac_new, run, arclength, states), states,
                 iterations)
 
     def _due(self, run: OrbitRun) -> bool:
@@ -693,11 +720,13 @@ class _Follower:
         return self.pattern[1]
 
     def stability_at(self, state: _State) -> np.ndarray:
-        """∂H/∂x₀ at ``state``; the fresh Jacobian replaces its Broyden one."""
-        state.jacobian, states = self.full_jacobian(
-            state.u, cast(OrbitRun, state.run))  # not the Hopf start
-        state.fresh = True
-        return states
+        """∂H/∂x₀ at ``state``; the fresh Jacobian replaces its Broyden one. Computed
+        once per state: an orbit refreshed after a failed step keeps it for its Floquet
+        multipliers (the bisection of a stable stretch's end, a fold)."""
+        if state.states is None:
+            state.jacobian, state.states = self.full_jacobian(
+                state.u, cast(OrbitRun, state.run))  # not the Hopf start
+        return state.states
 
     def at_fold(self, state: _State) -> np.ndarray:
         """∂H/∂x₀ of the new orbit ``state`` where the tangents' speed components change
@@ -832,7 +861,7 @@ def _attractor_state(follower: _Follower, attractor: Attractor
         raise shooting.ShootingError("no periodic orbit converges from the attractor")
     u, run = outcome[0], outcome[1]
     jac, states = follower.full_jacobian(u, run)
-    return _State(u, _tangent(jac, -speed_axis), jac, run, 0.0, fresh=True), states
+    return _State(u, _tangent(jac, -speed_axis), jac, run, 0.0, states), states
 
 
 def bifurcation_diagram(
