@@ -214,12 +214,12 @@ def combine_stages(x, k):
 @njit(cache=True)
 def _rosenbrock_step(x, f, h, jac, lu, order, p, mode):
     """One ROS34PW2 step from (x, f = f(x)) with the factors of ``_iteration_matrix``;
-    returns (x_{n+1}, error estimate)."""
+    returns (x_{n+1}, error estimate). Stage 1 has no coupling (J·0 = 0 is not formed)."""
     k = np.zeros((4, x.size))
-    for i in range(4):
-        stage_f = f if i == 0 else model.derivatives(stage_point(x, k, i), p, mode)
-        coupling = stage_coupling(k, i)
-        k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ coupling))
+    k[0] = _solve_stage(lu, order, jac, h, h * f)
+    for i in range(1, 4):
+        stage_f = model.derivatives(stage_point(x, k, i), p, mode)
+        k[i] = _solve_stage(lu, order, jac, h, h * stage_f + h * (jac @ stage_coupling(k, i)))
     return combine_stages(x, k)
 
 
