@@ -1,25 +1,33 @@
 """Worker tasks of single analyses: load the stored spec and options, call the solver,
-return its result (JSON, SI)."""
+return its result (JSON, SI).
+
+The solver and the vehicle specs are imported by the first job that needs them, not with
+this module: every worker process imports the task registry (``raildyn worker`` and each
+process it spawns), and one that only ever runs other kinds (the queue's ``noop`` probe, study
+chunks on a Dask bridge) or none need not pay ≈ 3 s of CPU for them."""
 
 from __future__ import annotations
 
 import json
-from typing import Any
-
-from pydantic import BaseModel, TypeAdapter
+from functools import cache
+from typing import TYPE_CHECKING, Any
 
 from app.db.engine import Database
 from app.db.tables import Analysis
 from app.queue.jobs import Claim
 from app.queue.worker import PermanentJobError, Task
-from app.vehicles import Vehicle, as_vehicle
-from solver import curving, nonlinear, stability
-from solver.nonlinear.options import NonlinearOptions
-from solver.options import StabilityOptions
-from solver.spec import SpecError, spec_class
+
+if TYPE_CHECKING:
+    from pydantic import BaseModel, TypeAdapter
+
+    from app.vehicles import Vehicle
+    from solver.options import StabilityOptions
 
 
 def _load(claim: Claim, db: Database) -> tuple[Vehicle, dict[str, Any]]:
+    from app.vehicles import as_vehicle
+    from solver.spec import SpecError, spec_class
+
     with db.read_session() as session:
         analysis = session.get(Analysis, claim.analysis_id)
         if analysis is None:
@@ -31,15 +39,26 @@ def _load(claim: Claim, db: Database) -> tuple[Vehicle, dict[str, Any]]:
         raise PermanentJobError("invalid_spec", str(exc), exc.errors) from None
 
 
-STABILITY_OPTIONS = TypeAdapter(StabilityOptions)
+@cache
+def _stability_options() -> TypeAdapter[StabilityOptions]:
+    """The stored options' parser (linear or nonlinear), built once per process."""
+    from pydantic import TypeAdapter
+
+    from solver.options import StabilityOptions
+
+    return TypeAdapter(StabilityOptions)
 
 
 def run_stability(claim: Claim, db: Database) -> dict[str, Any]:
     """``solver.stability.analyze`` (or, for nonlinear options, ``solver.nonlinear.
     critical_speed``, which runs the family's nonlinear backend) with the stored options;
     the result as JSON (SI)."""
+    from solver import nonlinear, stability
+    from solver.nonlinear.options import NonlinearOptions
+    from solver.spec import SpecError
+
     spec, stored = _load(claim, db)
-    options = STABILITY_OPTIONS.validate_python(stored)
+    options = _stability_options().validate_python(stored)
     try:
         # submission (check_spec_family) only queues families that run the analysis
         result: BaseModel = (nonlinear.critical_speed(spec, options)
@@ -53,6 +72,8 @@ def run_stability(claim: Claim, db: Database) -> dict[str, Any]:
 
 def run_curving(claim: Claim, db: Database) -> dict[str, Any]:
     """``solver.curving.analyze`` on the stored curve and running condition (JSON, SI)."""
+    from solver import curving
+
     spec, stored = _load(claim, db)
     condition = curving.CurveCondition.model_validate(stored)
     try:

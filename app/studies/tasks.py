@@ -1,6 +1,9 @@
 """Worker task of a study chunk: evaluate the points of its index range with
 ``solver.studies.evaluate`` and write one ``study_points`` row per point in the transaction
-that completes the chunk (or, when the chunk fails for good, one error row per point)."""
+that completes the chunk (or, when the chunk fails for good, one error row per point).
+
+The solver, the study axes and the vehicle specs are imported by the first chunk, not with
+this module (as in :mod:`app.analyses.tasks`: every worker process imports the registry)."""
 
 from __future__ import annotations
 
@@ -14,10 +17,6 @@ from app.db.engine import Database
 from app.db.tables import Study, StudyPoint
 from app.queue.jobs import Claim, Completion, Record
 from app.queue.worker import PermanentJobError, Split, Task
-from app.studies import axes as study_axes
-from app.studies.schemas import ResolvedAxis
-from solver.spec import spec_class
-from solver.studies import StudyOptions, evaluate
 
 
 def _load(claim: Claim, db: Database) -> Study:
@@ -30,6 +29,9 @@ def _load(claim: Claim, db: Database) -> Study:
 
 
 def _points(study: Study, claim: Claim) -> list[dict[str, float]]:
+    from app.studies import axes as study_axes
+    from app.studies.schemas import ResolvedAxis
+
     axes = [ResolvedAxis.model_validate(a) for a in study.axes]
     return study_axes.points(axes, study.combine, claim.payload["start"], claim.payload["stop"])
 
@@ -74,6 +76,9 @@ def compute_chunk(inputs: ChunkInputs) -> list[dict[str, Any]]:
     """The points evaluated as ``raildyn study`` evaluates them locally: stability points in
     one batched search, curving points one solve each, targets by inverse design (pure: no
     database, so it runs on a Dask worker as well as in a local worker)."""
+    from solver.spec import spec_class
+    from solver.studies import StudyOptions, evaluate
+
     options = StudyOptions.model_validate(inputs.options)
     base = spec_class(inputs.base_spec).model_validate(inputs.base_spec)
     return evaluate(inputs.kind, base, inputs.points, options)
