@@ -115,16 +115,21 @@ def completions(*processes: Process) -> Counter[int]:
 
 
 def wait_terminal(client: httpx.Client, ids: list[str], timeout: float) -> dict[str, dict]:
-    """Poll GET /analyses/{id} until every analysis is succeeded, failed or cancelled."""
+    """Poll GET /analyses/{id} until every analysis is succeeded, failed or cancelled.
+
+    Each round asks for the unfinished ones in submission order and stops at the first still
+    unfinished: workers claim in (priority, id) order, so the others are most likely
+    unfinished too, and 200 queued analyses cost one request a round instead of 200."""
     done: dict[str, dict] = {}
 
     def all_done() -> bool:
         for analysis_id in ids:
             if analysis_id not in done:
                 body = client.get(f"/analyses/{analysis_id}").json()
-                if body["status"] in ("succeeded", "failed", "cancelled"):
-                    done[analysis_id] = body
-        return len(done) == len(ids)
+                if body["status"] not in ("succeeded", "failed", "cancelled"):
+                    return False
+                done[analysis_id] = body
+        return True
 
     wait_until(all_done, timeout, f"{len(ids)} analyses to finish", interval=0.25)
     return done
