@@ -10,12 +10,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from functools import partial
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
-from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 
 from app.plots.render import Plot, new_figure, unique_legend
 from app.plots.units import ANGLE, FORCE, LENGTH, SMALL_ANGLE, SPEED, WORK, UnitSystem, number
@@ -23,6 +21,10 @@ from solver.curving.result import CurvingResult
 from solver.nonlinear.result import CoexistingHunting, NonlinearCriticalSpeed
 from solver.stability.result import ModeComponent, StabilityResult, TrackedMode
 from solver.stability.tracking import HUNTING
+
+if TYPE_CHECKING:  # matplotlib is imported by the first figure drawn (app.plots.render)
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 LIGHTLY_DAMPED = 0.5
 """Root-locus limits cover the roots with ζ below this (the heavily creep-damped roots far
@@ -281,7 +283,7 @@ def work_per_patch(result: CurvingResult, units: UnitSystem = "si") -> Figure:
     return fig
 
 
-PlotFunction = Callable[[Any, UnitSystem], Figure]
+PlotFunction = Callable[[Any, UnitSystem], "Figure"]
 """A figure of one result in a unit system."""
 
 PLOTS: dict[str, dict[str, tuple[str, PlotFunction]]] = {

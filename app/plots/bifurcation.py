@@ -4,10 +4,13 @@ and the folds marked, the linear critical speed as a vertical line beside them."
 
 from __future__ import annotations
 
-from matplotlib.figure import Figure
+from typing import TYPE_CHECKING
 
 from app.plots.render import new_figure, unique_legend
 from solver.nonlinear import BifurcationDiagram
+
+if TYPE_CHECKING:  # matplotlib is imported by the first figure drawn (app.plots.render)
+    from matplotlib.figure import Figure
 
 
 def bifurcation_figure(diagram: BifurcationDiagram) -> Figure:

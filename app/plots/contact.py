@@ -3,8 +3,9 @@ harmonic linearisation), the three curves engineers judge a profile pair by."""
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from app.plots.render import new_figure
@@ -14,6 +15,9 @@ from solver.contact.conicity import (
     equivalent_conicity_from_delta_r,
     largest_amplitude,
 )
+
+if TYPE_CHECKING:  # matplotlib is imported by the first figure drawn (app.plots.render)
+    from matplotlib.figure import Figure
 
 CURVE_POINTS = 50
 """Amplitudes at which the tan γe curve is drawn."""

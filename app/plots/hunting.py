@@ -7,10 +7,11 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING
 
-from matplotlib.figure import Figure
-
 from app.plots.render import new_figure
 from app.plots.units import LENGTH, SPEED, UnitSystem, convert
+
+if TYPE_CHECKING:  # matplotlib is imported by the first figure drawn (app.plots.render)
+    from matplotlib.figure import Figure
 
 if TYPE_CHECKING:  # the simulation module compiles numba kernels; plots need only its types
     from solver.nonlinear.simulation import SimulationResult

@@ -11,12 +11,10 @@ from __future__ import annotations
 from collections import defaultdict
 from dataclasses import dataclass
 from functools import partial
-from typing import Any, Literal, get_args
+from typing import TYPE_CHECKING, Any, Literal, get_args
 
 import numpy as np
 import numpy.typing as npt
-from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 
 from app.plots.labels import field_name
 from app.plots.render import Plot, new_figure
@@ -30,6 +28,10 @@ from app.plots.units import (
     number,
     pretty,
 )
+
+if TYPE_CHECKING:  # matplotlib is imported by the first figure drawn (app.plots.render)
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 OUTPUTS = {
     "critical_speed": ("critical speed", SPEED),
