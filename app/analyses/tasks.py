@@ -1,10 +1,10 @@
 """Worker tasks of single analyses: load the stored spec and options, call the solver,
 return its result (JSON, SI).
 
-The solver and the vehicle specs are imported by the first job that needs them, not with
-this module: every worker process imports the task registry (``raildyn worker`` and each
-process it spawns), and one that only ever runs other kinds (the queue's ``noop`` probe, study
-chunks on a Dask bridge) or none need not pay ≈ 3 s of CPU for them."""
+The solver and the vehicle specs are not imported with this module: every ``raildyn worker``
+command builds the task registry, but only the processes that run the tasks import them
+(``Task.imports``, before their first claim), so the supervisor does not pay ≈ 4 s of CPU for
+them."""
 
 from __future__ import annotations
 
@@ -88,4 +88,9 @@ def run_curving(claim: Claim, db: Database) -> dict[str, Any]:
     return curve
 
 
-TASKS = {"stability": Task(run_stability), "curving": Task(run_curving)}
+IMPORTS = ("app.vehicles", "solver.curving", "solver.nonlinear", "solver.options",
+           "solver.stability", "solver.spec")
+"""What the two tasks import when first run."""
+
+TASKS = {"stability": Task(run_stability, imports=IMPORTS),
+         "curving": Task(run_curving, imports=IMPORTS)}

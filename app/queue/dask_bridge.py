@@ -63,6 +63,7 @@ from app.queue.worker import (
     PermanentJobError,
     Task,
     deregister_worker,
+    import_task_modules,
     process_started_at,
     register_worker,
     renew_liveness,
@@ -143,6 +144,7 @@ class DaskBridge:
 
     def run(self) -> int:
         """Loop until SIGTERM (or the lifetime ends); returns the number of jobs recorded."""
+        import_task_modules(self.tasks)
         signal.signal(signal.SIGTERM, lambda *_: self._stop.set())
         with_database(lambda: register_worker(self.db, self.id), self.database, self._stop)
         log.info("bridge %s: %d Dask worker threads; running kinds %s", self.id,

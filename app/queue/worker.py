@@ -23,6 +23,7 @@ claims nothing new and exits.
 
 from __future__ import annotations
 
+import importlib
 import logging
 import os
 import secrets
@@ -84,20 +85,32 @@ class Split:
 class Task:
     """How workers run one job kind: ``run``, and ``on_failed(claim, error)`` returning the
     rows to write when the job fails for good (in the same transaction), if any; ``split``
-    when the run can be split for a remote executor (``run`` is then ``split.run``)."""
+    when the run can be split for a remote executor (``run`` is then ``split.run``);
+    ``imports``, the modules ``run`` imports when first called, which a worker imports before
+    its first claim (:func:`import_task_modules`) so that no lease runs out during them."""
 
     run: Runner
     on_failed: Callable[[jobs.Claim, dict[str, Any]], jobs.Record | None] | None = None
     split: Split | None = None
+    imports: tuple[str, ...] = ()
 
     @classmethod
     def of(cls, split: Split, on_failed: Callable[[jobs.Claim, dict[str, Any]],
-                                                  jobs.Record | None] | None = None) -> Task:
+                                                  jobs.Record | None] | None = None,
+           imports: tuple[str, ...] = ()) -> Task:
         """The task that runs ``split`` locally, and remotely through an executor bridge."""
-        return cls(split.run, on_failed, split)
+        return cls(split.run, on_failed, split, imports)
 
     def failure_record(self, claim: jobs.Claim, error: dict[str, Any]) -> jobs.Record | None:
         return None if self.on_failed is None else self.on_failed(claim, error)
+
+
+def import_task_modules(tasks: Mapping[str, Task]) -> None:
+    """Import every module the tasks name (the solver: ≈ 4 s of CPU), in the process that runs
+    them and before it claims: a process that only hands the tasks on (the supervisor)
+    never pays for them, and a job's lease never covers them."""
+    for name in sorted({name for task in tasks.values() for name in task.imports}):
+        importlib.import_module(name)
 
 
 class PermanentJobError(Exception):
@@ -285,6 +298,7 @@ class WorkerProcess:
 
     def run(self, max_jobs: int | None = None) -> int:
         """Loop until SIGTERM (or ``max_jobs`` jobs); returns the number of jobs run."""
+        import_task_modules(self.tasks)
         signal.signal(signal.SIGUSR1, self._on_interrupt)
         signal.signal(signal.SIGALRM, lambda *_: self._raise(TIMED_OUT))
         signal.signal(signal.SIGTERM, lambda *_: self._raise(STOPPING))

@@ -2,8 +2,9 @@
 ``solver.studies.evaluate`` and write one ``study_points`` row per point in the transaction
 that completes the chunk (or, when the chunk fails for good, one error row per point).
 
-The solver, the study axes and the vehicle specs are imported by the first chunk, not with
-this module (as in :mod:`app.analyses.tasks`: every worker process imports the registry)."""
+The solver, the study axes and the vehicle specs are not imported with this module but by the
+processes that run chunks, before their first claim (``Task.imports``, as in
+:mod:`app.analyses.tasks`)."""
 
 from __future__ import annotations
 
@@ -111,4 +112,6 @@ def failed_chunk(claim: Claim, error: dict[str, Any]) -> Record:
 
 
 TASKS = {"study_chunk": Task.of(Split(load_chunk, compute_chunk, finish_chunk),
-                                on_failed=failed_chunk)}
+                                on_failed=failed_chunk,
+                                imports=("app.studies.axes", "app.studies.schemas", "solver.spec",
+                                         "solver.studies"))}
