@@ -68,7 +68,7 @@ def hunting(
 ) -> None:
     """Simulate a vehicle at one speed (limit cycle, flange contacts) or find its critical speed."""
     from solver import nonlinear
-    from solver.nonlinear.options import NonlinearOptions
+    from solver.nonlinear.options import DEFAULT_OPTIONS, NonlinearOptions
     from solver.units import to_si
 
     spec, flange_events = _load(source, set_ or [])
@@ -82,9 +82,10 @@ def hunting(
             result = nonlinear.bifurcation_diagram(spec, _speed_range(speed_range), **friction)
             payload = result.model_dump()
         elif critical_speed:
+            stored = {} if not friction else {"options": NonlinearOptions.model_validate(
+                {**DEFAULT_OPTIONS.model_dump(), **friction})}
             result = nonlinear.critical_speed(
-                spec, NonlinearOptions(**friction),
-                method="ramp" if method == "ramp" else "continuation")
+                spec, method="ramp" if method == "ramp" else "continuation", **stored)
             payload = result.model_dump()
         else:
             result = nonlinear.simulate(

@@ -368,13 +368,14 @@ def _is_limited(element: SpringDamper, friction_velocity: float | None) -> bool:
 
 
 def _breakaways(spec: Any, model: VehicleModel) -> list[Breakaway]:
-    """The MIT vehicle's secondary yaw springs limited to its breakaway torque T_b (Fig.
-    H.7, ``secondary.yaw_breakaway_torque``; App. H's curving truck has it, the assembly's
-    linear springs do not); none for the other families (their limits are elements of
-    their assemblies)."""
-    if not isinstance(spec, VehicleSpec):
+    """The secondary yaw springs limited to the spec's breakaway torque T_b where its
+    secondary has one (the MIT vehicle: Fig. H.7, ``secondary.yaw_breakaway_torque``; App.
+    H's curving truck has it, the assembly's linear springs do not); none for a spec
+    without (the other assembled families' limits are elements of their assemblies)."""
+    torque = getattr(spec.secondary, "yaw_breakaway_torque", None)
+    if torque is None:
         return []
-    return [Breakaway(e.name, spec.secondary.yaw_breakaway_torque) for e in model.elements
+    return [Breakaway(e.name, torque) for e in model.elements
             if e.name.endswith(".secondary_yaw")]
 
 
