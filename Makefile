@@ -52,10 +52,12 @@ lint: $(VENV)/.test-installed
 # once per file; --no-loadscope-reorder hands the files out in collection order, which
 # tests/conftest.py starts with the longest (xdist's default, most tests first, started the
 # ~390-s one-test file last).
-# Two pytest workers per core: about a third of the suite's worker time is spent waiting on
-# live servers, worker processes and CLI subprocesses (docs/benchmarks.md, "Test suite
-# budget"), which the second worker on each core fills with another file's computation.
-PYTEST_WORKERS ?= $(shell echo $$((2 * $$(nproc))))
+# One pytest worker per core (PYTEST_WORKERS=N to try others). About a third of the suite's
+# worker time waits on live servers, worker processes and CLI subprocesses, but two workers
+# per core were slower on the idle 2-core machine (pytest 1434 s against 1131 s): the
+# 190-s-CPU body-hunting file, started first, then shared its core and took 662 s of wall
+# (docs/benchmarks.md, "Test suite budget").
+PYTEST_WORKERS ?= auto
 test: $(VENV)/.test-installed typescript
 	@families=$$($(PY) -c 'from solver.warmup import FAMILIES; print(*FAMILIES)') || exit 1; \
 	pids=; for family in $$families; do \
