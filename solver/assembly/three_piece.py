@@ -33,6 +33,7 @@ from solver.assembly.elements import (
     Coulomb,
     SpringDamper,
     WheelRailContact,
+    X,
     Y,
     Z,
     bushing,
@@ -146,7 +147,9 @@ def _friction(name: str, path: SpringDamper, limit: float, damping: float) -> Co
 def _center_plate(spec: ThreePieceFreightCarSpec, bolster: Body, carbody: Body
                   ) -> list[SpringDamper]:
     """Centre-plate lateral pin and yaw, side bearers of one truck (under the carbody at
-    the bolster's x)."""
+    the bolster's x); with ``secondary.side_bearer_friction`` each bearer also a friction
+    surface on the longitudinal slip between bolster and carbody at the bearer (∓dψ of a
+    relative yaw ψ)."""
     s, x = spec.secondary, bolster.location[0]
     plate = s.center_plate_friction
     elements = [
@@ -158,10 +161,16 @@ def _center_plate(spec: ThreePieceFreightCarSpec, bolster: Body, carbody: Body
     if plate is not None:
         elements.append(_friction(f"{bolster.name}.center_plate_friction", elements[1],
                                   plate.friction_torque, plate.equivalent_damping))
+    bearing = s.side_bearer_friction
     for sigma in SIDES:
-        elements.append(spring_damper(
-            f"{bolster.name}.side_bearer{side(sigma)}",
-            bolster.point(0.0, sigma * s.side_bearer_half_spacing),
-            carbody.point(x, sigma * s.side_bearer_half_spacing, 0.0), Z,
-            s.side_bearer_vertical_stiffness, s.side_bearer_vertical_damping))
+        name = f"{bolster.name}.side_bearer{side(sigma)}"
+        at_bolster = bolster.point(0.0, sigma * s.side_bearer_half_spacing)
+        at_carbody = carbody.point(x, sigma * s.side_bearer_half_spacing, 0.0)
+        elements.append(spring_damper(name, at_bolster, at_carbody, Z,
+                                      s.side_bearer_vertical_stiffness,
+                                      s.side_bearer_vertical_damping))
+        if bearing is not None:
+            slip = spring_damper(f"{name}.slip", at_bolster, at_carbody, X, 0.0)
+            elements.append(_friction(f"{name}_friction", slip, bearing.friction_force,
+                                      bearing.equivalent_damping))
     return elements

@@ -149,6 +149,12 @@ class ThreePieceSecondary(SpecModel):
                     "bolster then turns against the side frames at M_w; below it the warp "
                     "stiffness holds), N·m; null: the warp stays linear. Curving only: the "
                     "linear models take the warp stiffness and damping")
+    side_bearer_friction: FrictionDamper | None = Field(
+        default=None,
+        description="Friction per side bearer (constant-contact side bearers) between bolster "
+                    "and carbody, longitudinal at the bearer: a relative yaw ψ slides each "
+                    "bearer by ∓dψ, so a pair resists it with up to 2·F·d. Linear models: its "
+                    "c_eq on that path; curving: a friction surface at ±F; null: none")
 
     @property
     def nest_lateral_damping(self) -> float:

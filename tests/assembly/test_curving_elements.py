@@ -155,3 +155,41 @@ def test_the_curving_result_reports_the_elements() -> None:
     assert {e.state for e in result.elements} == {"sliding"}
     assert analyze(presets.load("locomotive-6axle"),
                    CurveCondition(radius=300.0)).elements == []
+
+
+def test_side_bearer_friction_slides_at_its_limit_and_linearises_to_its_damper() -> None:
+    """``secondary.side_bearer_friction`` (constant-contact side bearers): in the linear
+    model its c_eq on each bearer's longitudinal slip, ∓d·ψ of the bolster-carbody yaw, adds
+    exactly 2·d²·c_eq of yaw damping between bolster and carbody and no stiffness; on a
+    300 m curve, where the truck turns under the carbody, each bearer slides at ±F, the two
+    of a truck in opposite senses (a moment 2·F·d against the turn)."""
+    from solver.spec.three_piece import FrictionDamper
+
+    spec = presets.load("freight-three-piece")
+    bearing = {"friction_force": 4000.0, "amplitude": 0.002, "frequency": 1.5}
+    with_bearers = spec.with_overrides({"secondary.side_bearer_friction": bearing})
+    plain = three_piece.freight_car(spec).linear_system()
+    rubbing = three_piece.freight_car(with_bearers).linear_system()
+    assert np.array_equal(rubbing.stiffness, plain.stiffness)
+    d = spec.secondary.side_bearer_half_spacing
+    c = 2 * d**2 * FrictionDamper(**bearing).equivalent_damping
+    change = rubbing.damping_suspension - plain.damping_suspension
+    index = {name: k for k, name in enumerate(plain.dofs)}
+    expected = np.zeros_like(change)
+    for bolster in ("bolster1.yaw", "bolster2.yaw"):
+        b, body = index[bolster], index["carbody.yaw"]
+        expected[b, b] += c
+        expected[body, body] += c
+        expected[b, body] -= c
+        expected[body, b] -= c
+    np.testing.assert_allclose(change, expected, rtol=0, atol=1e-9 * c)
+    assert not [e for e in analyze(spec, CurveCondition(radius=FLANGING)).elements or []
+                if "side_bearer" in e.name]
+    result = analyze(with_bearers, CurveCondition(radius=FLANGING))
+    bearers = [e for e in result.elements or [] if "side_bearer" in e.name]
+    assert len(bearers) == 4 and {e.state for e in bearers} == {"sliding"}
+    assert {abs(e.force) for e in bearers} == {4000.0}
+    for truck in ("bolster1", "bolster2"):
+        left, right = (next(e.force for e in bearers if e.name == f"{truck}.side_bearer{s}"
+                            "_friction") for s in "LR")
+        assert left == -right
