@@ -8,6 +8,7 @@ from typing import get_args
 
 import pytest
 
+import solver.nonlinear
 from app.analyses import service, tasks
 from app.analyses.schemas import JobErrorType, StabilityRequest
 from app.db.engine import Database
@@ -39,7 +40,7 @@ def test_a_spec_the_nonlinear_model_refuses_is_invalid_spec(db, monkeypatch):
     def refuse(*_args, **_kwargs):
         raise SpecError([("wheel_rail.flange_clearance", "must be positive")])
 
-    monkeypatch.setattr(tasks.nonlinear, "critical_speed", refuse)
+    monkeypatch.setattr(solver.nonlinear, "critical_speed", refuse)  # run_stability's import
     with pytest.raises(PermanentJobError) as failure:
         tasks.run_stability(claim, db)
     assert failure.value.as_error() == {
